@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.18)
+project(lightpath VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Every dependency is a Debian 12 package; nothing is downloaded at build time.
+find_package(embree 3 REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+
+set(LIGHTPATH_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# add_plugin(<name> <sources...>): one MODULE library named <name>.so in build/plugins/,
+# loaded by the core on first use (src/core/plugin/loader.cpp).
+function(add_plugin name)
+  add_library(${name} MODULE ${ARGN})
+  target_link_libraries(${name} PRIVATE lightpath-core)
+  set_target_properties(${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
+    LIBRARY_OUTPUT_DIRECTORY ${LIGHTPATH_PLUGIN_DIR})
+  set_property(GLOBAL APPEND PROPERTY LIGHTPATH_PLUGINS ${name})
+endfunction()
+
+add_subdirectory(src/core)
+add_subdirectory(src/plugins)
+add_subdirectory(src/app)
+add_subdirectory(tools)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

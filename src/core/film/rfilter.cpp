@@ -1,0 +1,57 @@
+#include "core/film/rfilter.h"
+#include "core/plugin/builtin.h"
+#include <cmath>
+
+namespace lp {
+namespace {
+
+/// box filter
+/// - radius (float, 0.5): half-width in pixels
+class BoxFilter final : public ReconstructionFilter {
+ public:
+  explicit BoxFilter(const Properties& props) {
+    radius_ = props.getFloat("radius", 0.5f);
+    if (!(radius_ > 0.f)) props.fail("radius", "must be positive");
+  }
+  float eval(float x) const override { return std::abs(x) <= radius_ ? 1.f : 0.f; }
+  std::string toString() const override { return "box[radius=" + std::to_string(radius_) + "]"; }
+};
+
+/// tent filter
+/// - radius (float, 1): half-width in pixels
+class TentFilter final : public ReconstructionFilter {
+ public:
+  explicit TentFilter(const Properties& props) {
+    radius_ = props.getFloat("radius", 1.f);
+    if (!(radius_ > 0.f)) props.fail("radius", "must be positive");
+  }
+  float eval(float x) const override { return std::max(0.f, 1.f - std::abs(x) / radius_); }
+  std::string toString() const override { return "tent[radius=" + std::to_string(radius_) + "]"; }
+};
+
+/// gaussian filter
+/// - stddev (float, 0.5): standard deviation in pixels; the filter is cut at 4 stddev and
+///   shifted down so it reaches zero there
+class GaussianFilter final : public ReconstructionFilter {
+ public:
+  explicit GaussianFilter(const Properties& props) {
+    stddev_ = props.getFloat("stddev", 0.5f);
+    if (!(stddev_ > 0.f)) props.fail("stddev", "must be positive");
+    radius_ = 4.f * stddev_;
+    alpha_ = -1.f / (2.f * stddev_ * stddev_);
+    floor_ = std::exp(alpha_ * radius_ * radius_);
+  }
+  float eval(float x) const override { return std::max(0.f, std::exp(alpha_ * x * x) - floor_); }
+  std::string toString() const override { return "gaussian[stddev=" + std::to_string(stddev_) + "]"; }
+
+ private:
+  float stddev_, alpha_, floor_;
+};
+
+}  // namespace
+
+LP_REGISTER_BUILTIN(RFilter, "box", BoxFilter, "Box filter (Mitsuba default radius 0.5).");
+LP_REGISTER_BUILTIN(RFilter, "tent", TentFilter, "Tent filter (radius 1).");
+LP_REGISTER_BUILTIN(RFilter, "gaussian", GaussianFilter, "Truncated Gaussian filter (stddev 0.5, cut at 4 stddev).");
+
+}  // namespace lp

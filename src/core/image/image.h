@@ -1,0 +1,43 @@
+// In-memory float images and their files: OpenEXR (float32, with metadata), PNG (sRGB,
+// tonemapped), and the texture formats (PNG, JPEG, EXR, Radiance HDR).
+#pragma once
+#include "core/math/vec.h"
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lp {
+
+struct Image {
+  int width = 0, height = 0, channels = 3;
+  std::vector<float> pixels;  // row-major, top row first, `channels` floats per pixel
+  // True when the values are display-encoded (8-bit PNG/JPEG as stored): the bitmap texture
+  // decides how to linearise them (Mitsuba's `gamma` parameter).
+  bool displayEncoded = false;
+
+  Image() = default;
+  Image(int w, int h, int c = 3) : width(w), height(h), channels(c), pixels(size_t(w) * h * c, 0.f) {}
+  float& at(int x, int y, int c) { return pixels[(size_t(y) * width + x) * channels + c]; }
+  float at(int x, int y, int c) const { return pixels[(size_t(y) * width + x) * channels + c]; }
+  Spectrum rgb(int x, int y) const;
+};
+
+using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
+
+// Reads .exr, .png, .jpg/.jpeg, .hdr (by extension, case-insensitive). Greyscale files give one
+// channel, RGBA four. Throws LoadError naming the file for a missing, unreadable or truncated file.
+Image readImage(const std::string& path);
+
+// Writes float32 RGB (or the image's channels) with string attributes. The file is written to a
+// temporary name beside the target and renamed, so a half-written file never replaces a good one.
+void writeEXR(const std::string& path, const Image& image, const ImageMetadata& metadata = {});
+// Writes 8-bit sRGB: value * exposure, clamped to [0,1], sRGB-encoded. Same atomic rename.
+void writePNG(const std::string& path, const Image& image, float exposure = 1.f);
+// Writes by extension (.exr or .png).
+void writeImage(const std::string& path, const Image& image, const ImageMetadata& metadata = {});
+
+// sRGB transfer functions (IEC 61966-2-1).
+float srgbToLinear(float v);
+float linearToSrgb(float v);
+
+}  // namespace lp

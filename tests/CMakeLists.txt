@@ -1,0 +1,26 @@
+# lp_add_test(<name> LABELS <labels...> SOURCES <files...>): one GoogleTest executable; each
+# TEST becomes a ctest case carrying the labels (unit, stat, regression, slow).
+include(GoogleTest)
+function(lp_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "LABELS;SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE lightpath-core GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    LIGHTPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LIGHTPATH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  get_property(plugins GLOBAL PROPERTY LIGHTPATH_PLUGINS)
+  if(plugins)
+    add_dependencies(${name} ${plugins})
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${TEST_DIRS})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
