@@ -97,7 +97,7 @@ int64_t Properties::getInt(const std::string& n, int64_t def) const {
 }
 
 namespace {
-double numeric(const std::variant<bool, int64_t, double, std::string, Spectrum, Point3, Transform, ObjectPtr>& v) {
+double numeric(const std::variant<bool, int64_t, double, std::string, Vec3, Transform, ObjectPtr>& v) {
   if (auto i = std::get_if<int64_t>(&v)) return double(*i);
   return std::get<double>(v);
 }
@@ -121,25 +121,25 @@ std::string Properties::getString(const std::string& n, const std::string& def) 
 }
 Spectrum Properties::getColor(const std::string& n) const {
   if (auto e = find(n, PropertyType::Color, false, true))
-    return e->type == PropertyType::Color ? std::get<Spectrum>(e->value) : Spectrum(float(numeric(e->value)));
+    return e->type == PropertyType::Color ? std::get<Vec3>(e->value) : Spectrum(float(numeric(e->value)));
   missing(n);
 }
 Spectrum Properties::getColor(const std::string& n, const Spectrum& def) const {
   return has(n) ? getColor(n) : def;
 }
 Point3 Properties::getPoint(const std::string& n) const {
-  if (auto e = find(n, PropertyType::Point)) return std::get<Point3>(e->value);
+  if (auto e = find(n, PropertyType::Point)) return std::get<Vec3>(e->value);
   missing(n);
 }
 Point3 Properties::getPoint(const std::string& n, const Point3& def) const {
   auto e = find(n, PropertyType::Point);
-  return e ? std::get<Point3>(e->value) : def;
+  return e ? std::get<Vec3>(e->value) : def;
 }
 Vec3 Properties::getVector(const std::string& n) const {
   // Mitsuba accepts <point> and <vector> interchangeably for directions.
   auto it = entries_.find(n);
   if (it != entries_.end() && it->second.type == PropertyType::Point) return getPoint(n);
-  if (auto e = find(n, PropertyType::Vector)) return std::get<Point3>(e->value);
+  if (auto e = find(n, PropertyType::Vector)) return std::get<Vec3>(e->value);
   missing(n);
 }
 Vec3 Properties::getVector(const std::string& n, const Vec3& def) const { return has(n) ? getVector(n) : def; }
@@ -203,7 +203,7 @@ std::string Properties::toString() const {
     std::visit(
         [&](const auto& v) {
           using T = std::decay_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, Spectrum>) os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+          if constexpr (std::is_same_v<T, Vec3>) os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
           else if constexpr (std::is_same_v<T, Transform>) os << v.toString();
           else if constexpr (std::is_same_v<T, ObjectPtr>) os << (v ? kindName(v->kind()) : "null");
           else if constexpr (std::is_same_v<T, bool>) os << (v ? "true" : "false");

@@ -90,7 +90,8 @@ class Properties {
   std::string toString() const;
 
  private:
-  using Value = std::variant<bool, int64_t, double, std::string, Spectrum, Point3, Transform, ObjectPtr>;
+  // Colours, points and vectors share the vec3 slot; the entry type tells them apart.
+  using Value = std::variant<bool, int64_t, double, std::string, Vec3, Transform, ObjectPtr>;
   struct Entry {
     PropertyType type;
     Value value;

@@ -1,6 +1,7 @@
 // Basic vector, point and colour types. GLM provides the arithmetic; lightpath names the roles.
 #pragma once
 #include <glm/glm.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>

@@ -1,0 +1,60 @@
+// Lambertian reflection, one-sided like Mitsuba's `diffuse` (wrap it in `twosided` for both sides).
+#include "core/bsdf/bsdf.h"
+#include "core/math/warp.h"
+#include "core/plugin/plugin.h"
+#include "core/texture/texture.h"
+
+namespace lp {
+namespace {
+
+class Diffuse final : public BSDF {
+ public:
+  explicit Diffuse(const Properties& props) {
+    // Mitsuba 0.6 accepts both names for the albedo.
+    const std::string key = props.has("reflectance") ? "reflectance" : "diffuseReflectance";
+    reflectance_ = getTexture(props, key, 0.5f);
+    if (reflectance_->isConstant() && reflectance_->maximum() > 1.f)
+      logWarningOnce(props, key);
+    flags_ = BSDFFlag::DiffuseReflection | BSDFFlag::FrontSideOnly |
+             (reflectance_->isConstant() ? 0u : uint32_t(BSDFFlag::SpatiallyVarying));
+  }
+
+  Spectrum albedo(const SurfaceInteraction& si) const override { return reflectance_->eval(si); }
+  std::string toString() const override { return "diffuse[reflectance=" + reflectance_->toString() + "]"; }
+
+ protected:
+  Spectrum evalLocal(const SurfaceInteraction& si, const Vec3& wi, const Vec3& wo, TransportMode) const override {
+    if (Frame::cosTheta(wi) <= 0.f || Frame::cosTheta(wo) <= 0.f) return Spectrum(0.f);
+    return reflectance_->eval(si) * InvPi;
+  }
+  float pdfLocal(const SurfaceInteraction&, const Vec3& wi, const Vec3& wo, TransportMode) const override {
+    if (Frame::cosTheta(wi) <= 0.f) return 0.f;
+    return warp::squareToCosineHemispherePdf(wo);
+  }
+  bool sampleLocal(const SurfaceInteraction& si, const Vec3& wi, float, const Point2& u, TransportMode,
+                   BSDFSample& out) const override {
+    if (Frame::cosTheta(wi) <= 0.f) return false;
+    out.wo = warp::squareToCosineHemisphere(u);
+    out.pdf = warp::squareToCosineHemispherePdf(out.wo);
+    if (!(out.pdf > 0.f)) return false;
+    out.weight = reflectance_->eval(si);  // (R / pi) * cos / (cos / pi)
+    out.sampledLobe = BSDFFlag::DiffuseReflection;
+    out.eta = 1.f;
+    return true;
+  }
+
+ private:
+  static void logWarningOnce(const Properties& props, const std::string& key);
+  TexturePtr reflectance_;
+};
+
+void Diffuse::logWarningOnce(const Properties& props, const std::string& key) {
+  throw LoadError(props.location(key), "\"" + key + "\": a diffuse reflectance above 1 creates energy; use values in [0, 1]");
+}
+
+}  // namespace
+}  // namespace lp
+
+LP_EXPORT_PLUGIN(bsdf, "diffuse", lp::Diffuse,
+                 "Lambertian diffuse reflection (front side only).\n"
+                 "- reflectance | diffuseReflectance (spectrum or texture, 0.5): albedo in [0, 1]")
