@@ -1,0 +1,146 @@
+// The Wavefront OBJ shape (Mitsuba 0.6 `obj`). tinyobjloader parses the text; this file turns
+// every face of every object and group into one indexed triangle mesh.
+#include "core/log.h"
+#include "core/plugin/builtin.h"
+#include "core/scene/paths.h"
+#include "core/shape/mesh_util.h"
+#include <tiny_obj_loader.h>
+#include <fstream>
+#include <unordered_map>
+
+namespace lp {
+
+namespace {
+
+// One OBJ corner: indices into the file's v, vn and vt lists (-1 when absent).
+struct CornerKey {
+  int position, normal, uv;
+  bool operator==(const CornerKey& o) const { return position == o.position && normal == o.normal && uv == o.uv; }
+};
+struct CornerKeyHash {
+  size_t operator()(const CornerKey& k) const {
+    uint64_t h = uint64_t(uint32_t(k.position)) * 0x9E3779B97F4A7C15ull;
+    h ^= (uint64_t(uint32_t(k.normal)) + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull;
+    h ^= (uint64_t(uint32_t(k.uv)) + 0x94D049BB133111EBull) * 0x94D049BB133111EBull;
+    return size_t(h ^ (h >> 31));
+  }
+};
+
+std::string indexError(const char* what, int index, size_t available) {
+  // tinyobjloader has already turned 1-based and negative (relative) indices into 0-based ones.
+  return std::string("a face refers to ") + what + " " + std::to_string(int64_t(index) + 1) + " (1-based), but the file defines " +
+         std::to_string(available);
+}
+
+TriangleMesh loadObj(const Properties& props) {
+  const std::string path = resolvePath(props, "filename");
+  const bool flipTexCoords = props.getBool("flipTexCoords", true);
+  // Accepted for old scenes: every group is merged into one shape, and materials come from the
+  // scene, so these change nothing here.
+  props.markRead("collapse");
+  props.markRead("loadMaterials");
+
+  std::ifstream in(path);
+  if (!in) failMeshFile(props, path, "cannot open the file");
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warning, error;
+  // No material reader: .mtl files are not read. No triangulation: faces are fanned below.
+  const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, nullptr,
+                                   /*triangulate=*/false, /*default_vcols_fallback=*/false);
+  if (in.bad()) failMeshFile(props, path, "reading the file failed");
+  if (!ok) failMeshFile(props, path, "not a valid OBJ file: " + (error.empty() ? std::string("parse error") : error));
+
+  const size_t positionCount = attrib.vertices.size() / 3, normalCount = attrib.normals.size() / 3,
+               uvCount = attrib.texcoords.size() / 2;
+  TriangleMesh mesh;
+  std::vector<uint32_t> positionIds;  // the file's v index of each mesh vertex
+  std::unordered_map<CornerKey, uint32_t, CornerKeyHash> vertexOf;
+  bool anyUV = false;
+  size_t cornersWithNormal = 0, cornerCount = 0;
+
+  auto addCorner = [&](const tinyobj::index_t& idx) -> uint32_t {
+    if (idx.vertex_index < 0 || size_t(idx.vertex_index) >= positionCount)
+      failMeshFile(props, path, indexError("vertex", idx.vertex_index, positionCount));
+    if (idx.normal_index >= 0 && size_t(idx.normal_index) >= normalCount)
+      failMeshFile(props, path, indexError("normal", idx.normal_index, normalCount));
+    if (idx.texcoord_index >= 0 && size_t(idx.texcoord_index) >= uvCount)
+      failMeshFile(props, path, indexError("texture coordinate", idx.texcoord_index, uvCount));
+    if (idx.normal_index < -1 || idx.texcoord_index < -1)
+      failMeshFile(props, path, "a face has a relative index that points before the start of the file");
+    ++cornerCount;
+    if (idx.normal_index >= 0) ++cornersWithNormal;
+    const CornerKey key{idx.vertex_index, idx.normal_index, idx.texcoord_index};
+    auto [it, inserted] = vertexOf.emplace(key, uint32_t(mesh.positions.size()));
+    if (!inserted) return it->second;
+    const float* p = &attrib.vertices[3 * size_t(idx.vertex_index)];
+    mesh.positions.emplace_back(p[0], p[1], p[2]);
+    positionIds.push_back(uint32_t(idx.vertex_index));
+    if (idx.normal_index >= 0) {
+      const float* n = &attrib.normals[3 * size_t(idx.normal_index)];
+      mesh.normals.emplace_back(n[0], n[1], n[2]);
+    } else {
+      mesh.normals.emplace_back(0.f);
+    }
+    if (idx.texcoord_index >= 0) {
+      const float* t = &attrib.texcoords[2 * size_t(idx.texcoord_index)];
+      mesh.uvs.emplace_back(t[0], flipTexCoords ? 1.f - t[1] : t[1]);
+      anyUV = true;
+    } else {
+      mesh.uvs.emplace_back(0.f);
+    }
+    return it->second;
+  };
+
+  for (const auto& shape : shapes) {
+    const auto& faces = shape.mesh;
+    size_t first = 0;
+    for (size_t f = 0; f < faces.num_face_vertices.size(); ++f) {
+      const size_t n = faces.num_face_vertices[f];
+      if (first + n > faces.indices.size()) failMeshFile(props, path, "inconsistent face data");
+      // Polygons become fans around their first corner (Mitsuba assumes convex polygons too).
+      for (size_t k = 1; k + 1 < n; ++k) {
+        const tinyobj::index_t& a = faces.indices[first];
+        const tinyobj::index_t& b = faces.indices[first + k];
+        const tinyobj::index_t& c = faces.indices[first + k + 1];
+        // Triangles repeating a position are dropped before they create vertices.
+        if (a.vertex_index == b.vertex_index || b.vertex_index == c.vertex_index || a.vertex_index == c.vertex_index)
+          continue;
+        const uint32_t ia = addCorner(a), ib = addCorner(b), ic = addCorner(c);
+        mesh.indices.insert(mesh.indices.end(), {ia, ib, ic});
+      }
+      first += n;
+    }
+  }
+  if (!anyUV) mesh.uvs.clear();
+  if (cornersWithNormal < cornerCount) {
+    if (cornersWithNormal > 0)
+      logWarning(props.location("filename"), path + ": only some faces have vertex normals; generating all of them instead");
+    mesh.normals.clear();
+  }
+  if (mesh.indices.empty()) failMeshFile(props, path, "the file contains no faces");
+  finishMeshFromFile(props, path, mesh, std::move(positionIds));
+  return mesh;
+}
+
+}  // namespace
+
+// Mitsuba 0.6 `obj`: a Wavefront OBJ file as one triangle mesh.
+class ObjShape : public MeshShape {
+ public:
+  explicit ObjShape(const Properties& props) : MeshShape(props, loadObj(props), "obj") {}
+};
+
+LP_REGISTER_BUILTIN(Shape, "obj", ObjShape,
+                    "Wavefront OBJ mesh: all objects and groups of the file form one shape.\n"
+                    "- filename (string, required): the .obj file, relative to the scene file\n"
+                    "- faceNormals (boolean, false): use face normals (faceted look), dropping vertex normals\n"
+                    "- maxSmoothAngle (float, unset): rebuild vertex normals, smoothing only across edges "
+                    "whose faces bend by at most this many degrees\n"
+                    "- flipNormals (boolean, false): flip geometric and shading normals\n"
+                    "- flipTexCoords (boolean, true): use 1 - v as the vertical texture coordinate\n"
+                    "- toWorld (transform, identity): object-to-world transform\n"
+                    "- collapse, loadMaterials (boolean): accepted and ignored");
+
+}  // namespace lp
