@@ -1,1 +1,158 @@
-int main() { return 0; }
+// lightpath: the command-line renderer.
+#include "options.h"
+#include "core/error.h"
+#include "core/image/image.h"
+#include "core/log.h"
+#include "core/plugin/plugin.h"
+#include "core/render/renderer.h"
+#include "core/scene/builder.h"
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+namespace fs = std::filesystem;
+using namespace lp;
+
+namespace {
+
+std::string outputPathFor(const std::string& scene, const app::Options& o) {
+  fs::path out = o.output.empty() ? fs::path(fs::path(scene).stem().string() + ".exr") : fs::path(o.output);
+  if (out.extension() == ".png" || out.extension() == ".PNG" || out.extension().empty()) out.replace_extension(".exr");
+  return out.string();
+}
+
+std::string isoTime() {
+  std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+void printStatistics(const RenderResult& r, const Image& img) {
+  const double s = std::max(r.seconds, 1e-9);
+  const uint64_t pixels = uint64_t(img.width) * img.height;
+  std::ostringstream os;
+  os << "Statistics:\n"
+     << "  passes (spp)        " << r.passes << (r.interrupted ? " (interrupted)" : "") << "\n"
+     << "  render time         " << r.seconds << " s\n"
+     << "  camera samples      " << pixels * r.passes << " (" << double(pixels * r.passes) / s << " /s)\n"
+     << "  rays                " << r.counters.rays << " closest-hit, " << r.counters.shadowRays << " shadow ("
+     << double(r.counters.rays + r.counters.shadowRays) / s / 1e6 << " M/s)\n"
+     << "  light-image splats  " << r.counters.splats << "\n"
+     << "  invalid samples     " << r.counters.invalidSamples << " (NaN, Inf or negative; dropped)\n";
+  std::cerr << os.str();
+}
+
+int renderScene(const std::string& path, const app::Options& o) {
+  XmlNodePtr root = parseSceneFile(path, o.defines);
+  overrideIntegrator(*root, o.integrator);
+  const std::vector<LoadError> missing = missingPlugins(*root);
+  if (!missing.empty()) {
+    for (const auto& e : missing) std::cerr << e.describe() << "\n";
+    std::cerr << "lightpath: " << missing.size() << " plugin(s) missing for " << path << "\n";
+    return 1;
+  }
+  std::shared_ptr<Scene> scene = buildScene(root);
+  Sampler& sampler = scene->sensor().sampler();
+  if (o.seed) sampler.setSeed(*o.seed);
+  if (o.verbose) std::cerr << scene->toString();
+  if (o.checkOnly) {
+    if (!o.quiet) std::cerr << path << ": OK (" << scene->shapes().size() << " shapes, " << scene->emitters().size()
+                            << " emitters, integrator " << scene->integrator().toString() << ")\n";
+    return 0;
+  }
+  const std::string exrPath = outputPathFor(path, o);
+  const std::string pngPath = fs::path(exrPath).replace_extension(".png").string();
+
+  RenderOptions ro;
+  ro.spp = o.spp.value_or(0);
+  ro.sppGiven = o.spp.has_value();
+  ro.timeLimit = o.timeLimit;
+  ro.progress = !o.quiet && !o.noProgress;
+  ro.writeInterval = o.writeInterval;
+
+  auto metadata = [&](uint32_t passes, double seconds, const RenderResult* r) {
+    ImageMetadata md{{"lightpath.version", LIGHTPATH_VERSION},
+                     {"lightpath.scene", path},
+                     {"lightpath.integrator", scene->integrator().toString()},
+                     {"lightpath.spp", std::to_string(passes)},
+                     {"lightpath.seed", std::to_string(sampler.seed())},
+                     {"lightpath.sampler", sampler.toString()},
+                     {"lightpath.renderTime", std::to_string(seconds)},
+                     {"lightpath.date", isoTime()}};
+    for (const auto& [k, v] : scene->integrator().parameters()) md.emplace_back("lightpath.integrator." + k, v);
+    for (const auto& [k, v] : o.defines) md.emplace_back("lightpath.define." + k, v);
+    if (r) {
+      md.emplace_back("lightpath.invalidSamples", std::to_string(r->counters.invalidSamples));
+      md.emplace_back("lightpath.interrupted", r->interrupted ? "true" : "false");
+    }
+    return md;
+  };
+  ro.onIntermediate = [&](const Image& img, uint32_t passes, double seconds) {
+    writeEXR(exrPath, img, metadata(passes, seconds, nullptr));
+    writePNG(pngPath, img);
+  };
+  if (!o.quiet) std::cerr << "Rendering " << path << " with " << scene->integrator().toString() << "\n";
+  RenderResult r = render(*scene, ro);
+  writeEXR(exrPath, r.image, metadata(r.passes, r.seconds, &r));
+  writePNG(pngPath, r.image);
+  for (const auto& [name, img] : scene->integrator().extraImages(r.passes)) {
+    const std::string extra = fs::path(exrPath).replace_extension("").string() + "-" + name + ".exr";
+    writeEXR(extra, img, metadata(r.passes, r.seconds, &r));
+  }
+  if (!o.quiet) {
+    printStatistics(r, r.image);
+    std::cerr << "Wrote " << exrPath << " and " << pngPath << "\n";
+  }
+  if (r.interrupted) {
+    std::cerr << "lightpath: interrupted after " << r.passes << " passes; the partial image was written\n";
+    return 130;
+  }
+  return 0;
+}
+
+void listPlugins() {
+  for (ObjectKind kind : {ObjectKind::Integrator, ObjectKind::BSDF, ObjectKind::Shape, ObjectKind::Emitter,
+                          ObjectKind::Texture, ObjectKind::Sensor, ObjectKind::Film, ObjectKind::RFilter, ObjectKind::Sampler}) {
+    std::cout << kindName(kind) << ":\n";
+    for (const auto& info : PluginRegistry::instance().describe(kind)) {
+      std::string desc = info.description;
+      for (size_t p = 0; (p = desc.find('\n', p)) != std::string::npos; p += 7) desc.replace(p, 1, "\n      ");
+      std::cout << "  " << info.name << ": " << desc << "\n";
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  app::Options o;
+  const int rc = app::parseOptions(argc, argv, o);
+  if (rc >= 0) return rc;
+  logConfig().warningsAreErrors = o.warningsAreErrors;
+  logConfig().level = o.quiet ? LogLevel::Warn : (o.verbose ? LogLevel::Debug : LogLevel::Info);
+  const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  try {
+    if (o.listPlugins) {
+      listPlugins();
+      return 0;
+    }
+    installInterruptHandler();
+    for (const std::string& scene : o.scenes) {
+      const int r = renderScene(scene, o);
+      if (r != 0) return r;
+    }
+  } catch (const LoadError& e) {
+    std::cerr << e.describe() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "lightpath: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

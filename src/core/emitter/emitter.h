@@ -68,9 +68,13 @@ class Emitter : public Object {
   // Area emitters are attached to a shape; others ignore this.
   virtual void setShape(const Shape* shape) { shape_ = shape; }
   const Shape* shape() const { return shape_; }
+  // Position in the scene's emitter list (set by the scene; used for selection pmfs).
+  uint32_t index() const { return index_; }
+  void setIndex(uint32_t i) { index_ = i; }
 
  protected:
   uint32_t flags_ = 0;
+  uint32_t index_ = 0;
   const Shape* shape_ = nullptr;
 };
 

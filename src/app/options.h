@@ -1,0 +1,33 @@
+// Command-line options of `lightpath`, Mitsuba-style.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lp::app {
+
+struct Options {
+  std::vector<std::string> scenes;
+  std::string output;                       // -o
+  int threads = 0;                          // -p (0 = all cores)
+  std::map<std::string, std::string> defines;  // -D name=value
+  std::string integrator;                   // -i
+  std::optional<uint32_t> spp;              // --spp
+  std::optional<uint64_t> seed;             // --seed
+  double timeLimit = 0.0;                   // --time-limit
+  double writeInterval = 0.0;               // -r
+  bool quiet = false;                       // -q
+  bool noProgress = false;                  // -z
+  bool warningsAreErrors = false;           // -w
+  bool verbose = false;                     // -v
+  bool listPlugins = false;                 // --list-plugins
+  bool checkOnly = false;                   // --check: load the scene, report, render nothing
+};
+
+// Parses argv. Returns an exit code >= 0 when the program should stop (help, version, or a
+// usage error already reported), or -1 to go on.
+int parseOptions(int argc, char** argv, Options& options);
+
+}  // namespace lp::app

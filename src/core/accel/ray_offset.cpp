@@ -1,0 +1,49 @@
+#include "core/accel/ray_offset.h"
+#include <cstring>
+
+namespace lp {
+
+namespace {
+// Constants of Waechter and Binder (RTG ch. 6, listing 6-1).
+constexpr float kOrigin = 1.f / 32.f;
+constexpr float kFloatScale = 1.f / 65536.f;
+constexpr float kIntScale = 256.f;
+
+float shiftUlps(float v, int ulps) {
+  int32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  bits += v < 0.f ? -ulps : ulps;
+  float out;
+  std::memcpy(&out, &bits, sizeof out);
+  return out;
+}
+}  // namespace
+
+Point3 offsetRayOrigin(const Point3& p, const Normal3& ngIn, const Vec3& d) {
+  if (ngIn == Normal3(0.f)) return p;
+  const Normal3 n = glm::dot(ngIn, d) < 0.f ? -ngIn : ngIn;
+  Point3 out;
+  for (int i = 0; i < 3; ++i) {
+    const int ofi = int(kIntScale * n[i]);
+    out[i] = std::abs(p[i]) < kOrigin ? p[i] + kFloatScale * n[i] : shiftUlps(p[i], ofi);
+  }
+  return out;
+}
+
+Ray spawnRay(const SurfaceInteraction& si, const Vec3& d) {
+  return Ray{offsetRayOrigin(si.p, si.ng, d), d, 0.f, Infinity};
+}
+
+Ray spawnRayBetween(const Point3& p0, const Normal3& n0, const Point3& p1, const Normal3& n1) {
+  const Vec3 d01 = p1 - p0;
+  const Point3 o = offsetRayOrigin(p0, n0, d01);
+  const Point3 target = offsetRayOrigin(p1, n1, -d01);
+  Vec3 d = target - o;
+  const float dist = glm::length(d);
+  if (!(dist > 0.f)) return Ray{o, Vec3(0, 0, 1), 0.f, 0.f};
+  d /= dist;
+  // Stop a hair before the (already offset) target.
+  return Ray{o, d, 0.f, dist * (1.f - 1e-5f)};
+}
+
+}  // namespace lp

@@ -1,0 +1,23 @@
+// The one place rays are spawned from surfaces. The origin is pushed off the surface along the
+// geometric normal by an offset that scales with the coordinates' magnitude (Waechter and
+// Binder, "A Fast and Robust Method for Avoiding Self-Intersection", Ray Tracing Gems, ch. 6),
+// so no fixed epsilon is needed at any scene scale.
+#pragma once
+#include "core/math/vec.h"
+#include "core/scene/interaction.h"
+
+namespace lp {
+
+// p moved off the surface with normal ng, to the side that direction d leaves towards.
+Point3 offsetRayOrigin(const Point3& p, const Normal3& ng, const Vec3& d);
+
+// A ray leaving the hit in direction d (unit), to infinity.
+Ray spawnRay(const SurfaceInteraction& si, const Vec3& d);
+// A shadow/connection ray from p0 (normal n0, may be zero for points in space) to p1 (normal n1,
+// may be zero): both ends are offset, d is unit and tMax stops just before the far end.
+Ray spawnRayBetween(const Point3& p0, const Normal3& n0, const Point3& p1, const Normal3& n1);
+inline Ray spawnRayTo(const SurfaceInteraction& si, const Point3& p1, const Normal3& n1) {
+  return spawnRayBetween(si.p, si.ng, p1, n1);
+}
+
+}  // namespace lp

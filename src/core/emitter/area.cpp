@@ -1,0 +1,99 @@
+// `area`: a one-sided surface emitter attached to a shape (Mitsuba 0.6: emits on the side the
+// normal points to). Radiance may be a texture.
+#include "core/emitter/emitter.h"
+#include "core/math/frame.h"
+#include "core/math/warp.h"
+#include "core/plugin/builtin.h"
+#include "core/shape/shape.h"
+#include "core/texture/texture.h"
+
+namespace lp {
+namespace {
+
+/// area emitter
+/// - radiance (spectrum or texture, 1): emitted radiance on the front side
+/// - samplingWeight (float, 1): multiplies this emitter's share in light selection
+class AreaEmitter final : public Emitter {
+ public:
+  explicit AreaEmitter(const Properties& props) {
+    radiance_ = getTexture(props, "radiance", 1.f);
+    samplingWeight_ = props.getFloat("samplingWeight", 1.f);
+    if (!(samplingWeight_ >= 0.f)) props.fail("samplingWeight", "must be non-negative");
+    flags_ = EmitterFlag::Surface;
+  }
+
+  Spectrum sampleDirect(const Point3& ref, const Point2& u, EmitterDirectSample& ds) const override {
+    PositionSample ps;
+    float pdf = 0.f;
+    if (!shape_->sampleDirect(ref, u, ps, pdf) || !(pdf > 0.f)) return Spectrum(0.f);
+    ds.p = ps.p;
+    ds.n = ps.n;
+    ds.d = ps.p - ref;
+    ds.dist = glm::length(ds.d);
+    if (!(ds.dist > 0.f)) return Spectrum(0.f);
+    ds.d /= ds.dist;
+    ds.pdf = pdf;
+    ds.delta = false;
+    if (glm::dot(ps.n, ds.d) >= 0.f) return Spectrum(0.f);  // seen from behind
+    return radianceAt(ps.p, ps.n, ps.uv) / pdf;
+  }
+
+  float pdfDirect(const Point3& ref, const EmitterDirectSample& ds) const override {
+    if (glm::dot(ds.n, ds.d) >= 0.f) return 0.f;
+    return shape_->pdfDirect(ref, ds.p, ds.n);
+  }
+
+  Spectrum eval(const SurfaceInteraction& si, const Vec3& w) const override {
+    if (glm::dot(si.ng, w) <= 0.f) return Spectrum(0.f);
+    return radiance_->eval(si);
+  }
+
+  Spectrum sampleRay(const Point2& uPos, const Point2& uDir, EmitterRaySample& rs) const override {
+    PositionSample ps;
+    shape_->samplePosition(uPos, ps);
+    const Vec3 local = warp::squareToCosineHemisphere(uDir);
+    rs.ray = Ray{ps.p, Frame(ps.n).toWorld(local), 0.f, Infinity};
+    rs.n = ps.n;
+    rs.pdfPos = ps.pdf;
+    rs.pdfDir = warp::squareToCosineHemispherePdf(local);
+    if (!(rs.pdfDir > 0.f)) return Spectrum(0.f);
+    // Le * cos / (pdfPos * cos / pi)
+    return radianceAt(ps.p, ps.n, ps.uv) * (Pi / ps.pdf);
+  }
+
+  void pdfRay(const Point3&, const Normal3& n, const Vec3& d, float& pdfPos, float& pdfDir) const override {
+    pdfPos = shape_->pdfPosition();
+    pdfDir = std::max(0.f, glm::dot(n, d)) * InvPi;
+  }
+
+  Spectrum power() const override { return samplingWeight_ * Pi * shape_->area() * radiance_->mean(); }
+
+  void setShape(const Shape* shape) override {
+    if (shape_ && shape_ != shape)
+      throw LoadError("an area emitter can belong to one shape only; give each shape its own <emitter>");
+    shape_ = shape;
+  }
+
+  std::string toString() const override { return "area[radiance=" + radiance_->toString() + "]"; }
+
+ private:
+  Spectrum radianceAt(const Point3& p, const Normal3& n, const Point2& uv) const {
+    if (radiance_->isConstant()) return radiance_->mean();
+    SurfaceInteraction si;
+    si.p = p;
+    si.ng = n;
+    si.shading = Frame(n);
+    si.uv = uv;
+    si.shape = shape_;
+    return radiance_->eval(si);
+  }
+
+  TexturePtr radiance_;
+  float samplingWeight_ = 1.f;
+};
+
+}  // namespace
+
+LP_REGISTER_BUILTIN(Emitter, "area", AreaEmitter, "One-sided area emitter on the shape that contains it.");
+
+}  // namespace lp

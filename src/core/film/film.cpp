@@ -1,0 +1,163 @@
+#include "core/film/film.h"
+#include "core/plugin/builtin.h"
+#include "core/plugin/plugin.h"
+#include <cmath>
+#include <sstream>
+
+namespace lp {
+
+ImageBlock::ImageBlock(const Vec2i& offset, const Vec2i& size, const ReconstructionFilter* filter) : filter_(filter) {
+  // Pixels whose centre lies within the filter radius of a sample inside the block.
+  border_ = filter ? std::max(0, int(std::ceil(filter->radius() - 0.5f))) : 0;
+  reset(offset, size);
+}
+
+void ImageBlock::reset(const Vec2i& offset, const Vec2i& size) {
+  offset_ = offset;
+  size_ = size;
+  data_.assign(size_t(size.x + 2 * border_) * size_t(size.y + 2 * border_), glm::dvec4(0.0));
+}
+
+void ImageBlock::clear() { std::fill(data_.begin(), data_.end(), glm::dvec4(0.0)); }
+
+void ImageBlock::put(const Point2& raster, const Spectrum& value) {
+  const float r = filter_->radius();
+  const int w = size_.x + 2 * border_, h = size_.y + 2 * border_;
+  // Pixel x has its centre at x + 0.5. The half-open test (-r, r] gives every sample exactly
+  // one pixel under the box filter.
+  const int x0 = std::max(int(std::floor(raster.x - 0.5f - r)) + 1, offset_.x - border_);
+  const int x1 = std::min(int(std::floor(raster.x - 0.5f + r)), offset_.x + size_.x + border_ - 1);
+  const int y0 = std::max(int(std::floor(raster.y - 0.5f - r)) + 1, offset_.y - border_);
+  const int y1 = std::min(int(std::floor(raster.y - 0.5f + r)), offset_.y + size_.y + border_ - 1);
+  for (int y = y0; y <= y1; ++y) {
+    const float wy = filter_->eval(float(y) + 0.5f - raster.y);
+    if (wy == 0.f) continue;
+    for (int x = x0; x <= x1; ++x) {
+      const double weight = double(wy) * filter_->eval(float(x) + 0.5f - raster.x);
+      if (weight == 0.0) continue;
+      const int lx = x - offset_.x + border_, ly = y - offset_.y + border_;
+      if (lx < 0 || ly < 0 || lx >= w || ly >= h) continue;
+      data_[size_t(ly) * w + lx] += glm::dvec4(glm::dvec3(value) * weight, weight);
+    }
+  }
+}
+
+Film::Film(const Properties& props) {
+  typeName_ = props.pluginType();
+  hdr_ = typeName_ != "ldrfilm";
+  size_.x = int(props.getInt("width", 768));
+  size_.y = int(props.getInt("height", 576));
+  if (size_.x <= 0 || size_.x > 65536) props.fail("width", "must be between 1 and 65536");
+  if (size_.y <= 0 || size_.y > 65536) props.fail("height", "must be between 1 and 65536");
+  cropOffset_ = Vec2i(int(props.getInt("cropOffsetX", 0)), int(props.getInt("cropOffsetY", 0)));
+  cropSize_ = Vec2i(int(props.getInt("cropWidth", size_.x)), int(props.getInt("cropHeight", size_.y)));
+  if (cropOffset_.x < 0 || cropOffset_.y < 0 || cropSize_.x <= 0 || cropSize_.y <= 0 ||
+      cropOffset_.x + cropSize_.x > size_.x || cropOffset_.y + cropSize_.y > size_.y)
+    throw LoadError(props.location(), "the crop window lies outside the film");
+  // Output-format keys: lightpath always writes float32 RGB EXR plus an sRGB PNG, so these
+  // are read (and checked where it matters) but do not change the files.
+  for (const char* key : {"banner", "attachLog", "highQualityEdges", "fileFormat", "pixelFormat", "componentFormat",
+                          "tonemapMethod", "gamma", "exposure", "key", "burn", "label[0]"})
+    props.markRead(key);
+  auto filters = props.children(ObjectKind::RFilter);
+  if (filters.size() > 1) throw LoadError(props.location(), "a film takes one <rfilter>");
+  if (!filters.empty()) {
+    filter_ = std::dynamic_pointer_cast<ReconstructionFilter>(filters[0]);
+  } else {
+    // Mitsuba 0.6's default reconstruction filter is the Gaussian (stddev 0.5).
+    Properties fp("gaussian");
+    fp.setLocation(props.location());
+    filter_ = std::dynamic_pointer_cast<ReconstructionFilter>(
+        PluginRegistry::instance().create(ObjectKind::RFilter, "gaussian", fp));
+  }
+  clear();
+}
+
+void Film::setCropWindow(const Vec2i& offset, const Vec2i& size) {
+  cropOffset_ = offset;
+  cropSize_ = size;
+  clear();
+}
+
+void Film::clear() {
+  pixels_.assign(size_t(cropSize_.x) * cropSize_.y, glm::dvec4(0.0));
+  splats_.assign(size_t(cropSize_.x) * cropSize_.y, glm::dvec3(0.0));
+}
+
+void Film::clearPixels() { std::fill(pixels_.begin(), pixels_.end(), glm::dvec4(0.0)); }
+
+void Film::merge(const ImageBlock& block) {
+  const int b = block.border();
+  const int w = block.size().x + 2 * b;
+  const auto& data = block.data();
+  for (int ly = 0; ly < block.size().y + 2 * b; ++ly) {
+    const int y = block.offset().y - b + ly - cropOffset_.y;
+    if (y < 0 || y >= cropSize_.y) continue;
+    for (int lx = 0; lx < w; ++lx) {
+      const int x = block.offset().x - b + lx - cropOffset_.x;
+      if (x < 0 || x >= cropSize_.x) continue;
+      pixels_[size_t(y) * cropSize_.x + x] += data[size_t(ly) * w + lx];
+    }
+  }
+}
+
+void Film::addSplats(const SplatList& splats) {
+  const float r = filter_->radius();
+  for (const Splat& s : splats) {
+    // Spread with the reconstruction filter, normalised so each splat keeps its energy.
+    const int x0 = int(std::floor(s.raster.x - 0.5f - r)) + 1, x1 = int(std::floor(s.raster.x - 0.5f + r));
+    const int y0 = int(std::floor(s.raster.y - 0.5f - r)) + 1, y1 = int(std::floor(s.raster.y - 0.5f + r));
+    double total = 0.0;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        total += double(filter_->eval(float(y) + 0.5f - s.raster.y)) * filter_->eval(float(x) + 0.5f - s.raster.x);
+    if (!(total > 0.0)) continue;
+    for (int y = y0; y <= y1; ++y) {
+      const int cy = y - cropOffset_.y;
+      if (cy < 0 || cy >= cropSize_.y) continue;
+      for (int x = x0; x <= x1; ++x) {
+        const int cx = x - cropOffset_.x;
+        if (cx < 0 || cx >= cropSize_.x) continue;
+        const double w = double(filter_->eval(float(y) + 0.5f - s.raster.y)) * filter_->eval(float(x) + 0.5f - s.raster.x);
+        if (w != 0.0) splats_[size_t(cy) * cropSize_.x + cx] += glm::dvec3(s.value) * (w / total);
+      }
+    }
+  }
+}
+
+Image Film::develop(double splatScale) const {
+  Image img(cropSize_.x, cropSize_.y, 3);
+  for (size_t i = 0; i < pixels_.size(); ++i) {
+    const glm::dvec4& p = pixels_[i];
+    const glm::dvec3 v = (p.w > 0.0 ? glm::dvec3(p) / p.w : glm::dvec3(0.0)) + splats_[i] * splatScale;
+    for (int c = 0; c < 3; ++c) img.pixels[i * 3 + c] = float(v[c]);
+  }
+  return img;
+}
+
+std::string Film::toString() const {
+  std::ostringstream os;
+  os << typeName_ << "[" << size_.x << "x" << size_.y;
+  if (cropSize_ != size_) os << ", crop " << cropSize_.x << "x" << cropSize_.y << "+" << cropOffset_.x << "+" << cropOffset_.y;
+  os << ", rfilter=" << filter_->toString() << "]";
+  return os.str();
+}
+
+namespace {
+/// hdrfilm / ldrfilm
+/// - width (integer, 768), height (integer, 576)
+/// - cropOffsetX, cropOffsetY, cropWidth, cropHeight (integer): render a window only
+/// - (rfilter child, gaussian): reconstruction filter
+/// Output keys (fileFormat, pixelFormat, componentFormat, banner, attachLog, highQualityEdges,
+/// tonemapMethod, gamma, exposure, key, burn) are accepted; lightpath always writes a float32
+/// RGB EXR and an sRGB PNG.
+class HDRFilm final : public Film {
+ public:
+  using Film::Film;
+};
+}  // namespace
+
+LP_REGISTER_BUILTIN(Film, "hdrfilm", HDRFilm, "High dynamic range film (EXR output; a PNG preview beside it).");
+LP_REGISTER_BUILTIN(Film, "ldrfilm", HDRFilm, "Low dynamic range film (same buffers; PNG plus EXR output).");
+
+}  // namespace lp

@@ -1,0 +1,120 @@
+#include "core/scene/builder.h"
+#include "core/log.h"
+#include "core/plugin/plugin.h"
+#include <map>
+
+namespace lp {
+
+namespace {
+
+class Builder {
+ public:
+  ObjectPtr instantiate(const XmlNodePtr& node) {
+    auto it = built_.find(node.get());
+    if (it != built_.end()) return it->second;
+    if (inProgress_.count(node.get()))
+      throw LoadError(node->location, "reference cycle through <" + node->tag + " id=\"" + node->id + "\">");
+    inProgress_[node.get()] = true;
+    Properties props = node->props;
+    props.setPluginType(node->type);
+    props.setId(node->id);
+    props.setLocation(node->location);
+    for (const XmlChild& child : node->children) {
+      ObjectPtr obj = instantiate(child.node);
+      if (child.name.empty()) props.addChild(obj, child.location);
+      else props.setObject(child.name, obj, child.location);
+    }
+    ObjectPtr obj;
+    if (node->kind == ObjectKind::Scene) obj = std::make_shared<Scene>(props);
+    else obj = PluginRegistry::instance().create(node->kind, node->type, props);
+    reportUnread(props, *node);
+    inProgress_.erase(node.get());
+    built_[node.get()] = obj;
+    return obj;
+  }
+
+ private:
+  static void reportUnread(const Properties& props, const XmlNode& node) {
+    const std::string what = node.kind == ObjectKind::Scene ? std::string("the scene") : "\"" + node.type + "\"";
+    for (const std::string& key : props.unreadKeys()) {
+      if (props.type(key) == PropertyType::Object) {
+        ObjectPtr o = props.getObject(key);
+        logWarning(props.location(key), std::string("nested ") + (o ? kindName(o->kind()) : "object") +
+                                            (key.rfind("_child", 0) == 0 ? "" : " \"" + key + "\"") + " is not used by " + what);
+      } else {
+        logWarning(props.location(key), "parameter \"" + key + "\" is not used by " + what);
+      }
+    }
+  }
+
+  std::map<const XmlNode*, ObjectPtr> built_;
+  std::map<const XmlNode*, bool> inProgress_;
+};
+
+}  // namespace
+
+void overrideIntegrator(XmlNode& root, const std::string& type) {
+  if (type.empty()) return;
+  for (XmlChild& child : root.children) {
+    if (child.node->kind == ObjectKind::Integrator) {
+      child.node->type = type;
+      child.node->props.setPluginType(type);
+      return;
+    }
+  }
+  auto node = std::make_shared<XmlNode>();
+  node->tag = "integrator";
+  node->kind = ObjectKind::Integrator;
+  node->type = type;
+  node->location = root.location;
+  node->props.setPluginType(type);
+  node->props.setLocation(root.location);
+  root.children.push_back(XmlChild{"", node, root.location});
+}
+
+namespace {
+void collectMissing(const XmlNode& node, std::map<std::pair<int, std::string>, bool>& seen, std::vector<LoadError>& out) {
+  if (node.kind != ObjectKind::Scene) {
+    auto key = std::make_pair(int(node.kind), node.type);
+    if (!seen.count(key)) {
+      seen[key] = true;
+      auto& registry = PluginRegistry::instance();
+      if (!registry.exists(node.kind, node.type)) {
+        std::string names;
+        for (const auto& n : registry.available(node.kind)) names += (names.empty() ? "" : ", ") + n;
+        out.emplace_back(node.location, std::string("unknown ") + kindName(node.kind) + " plugin \"" + node.type +
+                                            "\"; available: " + (names.empty() ? "(none)" : names));
+      }
+    }
+  }
+  for (const XmlChild& c : node.children) collectMissing(*c.node, seen, out);
+}
+}  // namespace
+
+std::vector<LoadError> missingPlugins(const XmlNode& root) {
+  std::map<std::pair<int, std::string>, bool> seen;
+  std::vector<LoadError> out;
+  collectMissing(root, seen, out);
+  return out;
+}
+
+std::shared_ptr<Scene> buildScene(const XmlNodePtr& root, const BuildOptions& options) {
+  if (root->kind != ObjectKind::Scene) throw LoadError(root->location, "the root element must be <scene>");
+  overrideIntegrator(*root, options.integratorOverride);
+  bool hasIntegrator = false;
+  for (const XmlChild& c : root->children) hasIntegrator |= c.node->kind == ObjectKind::Integrator;
+  if (!hasIntegrator) overrideIntegrator(*root, "path");
+  Builder builder;
+  return std::dynamic_pointer_cast<Scene>(builder.instantiate(root));
+}
+
+ObjectPtr buildObject(const XmlNodePtr& node) {
+  Builder builder;
+  return builder.instantiate(node);
+}
+
+std::shared_ptr<Scene> loadScene(const std::string& path, const Defines& defines, const BuildOptions& options) {
+  return buildScene(parseSceneFile(path, defines), options);
+}
+
+}  // namespace lp

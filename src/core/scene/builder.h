@@ -1,0 +1,31 @@
+// Turns a parsed XML tree into live objects: children first, then the object itself through
+// the plugin registry; then every parameter the object never read is reported at its
+// file:line (a warning, or an error under -w).
+#pragma once
+#include "core/scene/scene.h"
+#include "core/xml/xml.h"
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lp {
+
+struct BuildOptions {
+  // -i NAME: replace the scene's integrator type (keeping its parameters), or add one.
+  std::string integratorOverride;
+};
+
+// Applies the integrator override to the tree (before plugins are listed or loaded).
+void overrideIntegrator(XmlNode& root, const std::string& type);
+std::shared_ptr<Scene> buildScene(const XmlNodePtr& root, const BuildOptions& options = {});
+// Creates a single object from a node (and its children); for tests and tools.
+ObjectPtr buildObject(const XmlNodePtr& node);
+
+// Every plugin the tree names that cannot be found, once each, at its first file:line, with
+// the names that are available: so a user sees all that is missing at once.
+std::vector<LoadError> missingPlugins(const XmlNode& root);
+
+// Loads a scene file completely: parse, override, build. A scene without an integrator gets `path`.
+std::shared_ptr<Scene> loadScene(const std::string& path, const Defines& defines = {}, const BuildOptions& options = {});
+
+}  // namespace lp

@@ -1,0 +1,92 @@
+#include "core/scene/scene.h"
+#include "core/bsdf/bsdf.h"
+#include "core/plugin/plugin.h"
+#include <sstream>
+
+namespace lp {
+
+Scene::Scene(const Properties& props) {
+  for (auto& o : props.children(ObjectKind::Shape)) shapes_.push_back(std::dynamic_pointer_cast<Shape>(o));
+  for (auto& o : props.children(ObjectKind::Emitter)) emitters_.push_back(std::dynamic_pointer_cast<Emitter>(o));
+  // Top-level BSDFs and textures exist only to be referenced; reading them marks them used.
+  props.children(ObjectKind::BSDF);
+  props.children(ObjectKind::Texture);
+  auto sensors = props.children(ObjectKind::Sensor);
+  auto integrators = props.children(ObjectKind::Integrator);
+  if (sensors.empty()) throw LoadError(props.location(), "the scene has no <sensor>");
+  if (sensors.size() > 1) throw LoadError(props.location(), "the scene has more than one <sensor>; lightpath renders one");
+  if (integrators.size() > 1) throw LoadError(props.location(), "the scene has more than one <integrator>");
+  sensor_ = std::dynamic_pointer_cast<Sensor>(sensors[0]);
+  if (!integrators.empty()) integrator_ = std::dynamic_pointer_cast<Integrator>(integrators[0]);
+
+  // Mitsuba gives shapes without a BSDF a diffuse one (reflectance 0.5).
+  std::shared_ptr<const BSDF> defaultBSDF;
+  for (auto& shape : shapes_) {
+    if (shape->bsdf()) continue;
+    if (!defaultBSDF) {
+      Properties dp("diffuse");
+      dp.setLocation(props.location());
+      defaultBSDF = std::dynamic_pointer_cast<const BSDF>(PluginRegistry::instance().create(ObjectKind::BSDF, "diffuse", dp));
+    }
+    shape->setBSDF(defaultBSDF);
+  }
+  for (auto& shape : shapes_)
+    if (shape->emitterPtr()) emitters_.push_back(shape->emitterPtr());
+
+  Point3 lo(Infinity), hi(-Infinity);
+  for (auto& shape : shapes_) {
+    Point3 a, b;
+    shape->bounds(a, b);
+    lo = glm::min(lo, a);
+    hi = glm::max(hi, b);
+  }
+  const Point3 cam = sensor_->position();
+  lo = glm::min(lo, cam);
+  hi = glm::max(hi, cam);
+  center_ = 0.5f * (lo + hi);
+  radius_ = std::max(1e-3f, 0.5f * glm::length(hi - lo));
+
+  std::vector<float> weights;
+  for (size_t i = 0; i < emitters_.size(); ++i) {
+    emitters_[i]->setIndex(uint32_t(i));
+    emitters_[i]->setSceneBounds(center_, radius_);
+    if (emitters_[i]->isInfinite()) infinite_.push_back(emitters_[i].get());
+    weights.push_back(std::max(0.f, luminance(emitters_[i]->power())));
+  }
+  lightSelection_.build(weights);
+  accel_ = std::make_unique<Accel>(shapes_);
+}
+
+bool Scene::intersect(const Ray& ray, SurfaceInteraction& si) const {
+  RayHit hit;
+  if (!accel_->intersect(ray, hit)) return false;
+  shapes_[hit.shapeIndex]->fillInteraction(ray, hit.t, hit.primIndex, hit.b, si);
+  return true;
+}
+
+const Emitter* Scene::sampleEmitter(float u, float& pmf) const {
+  if (lightSelection_.empty()) {
+    pmf = 0.f;
+    return nullptr;
+  }
+  const size_t i = lightSelection_.sample(u);
+  pmf = lightSelection_.pmf(i);
+  return emitters_[i].get();
+}
+
+Spectrum Scene::evalEnvironment(const Vec3& d) const {
+  Spectrum L(0.f);
+  for (const Emitter* e : infinite_) L += e->evalEnvironment(d);
+  return L;
+}
+
+std::string Scene::toString() const {
+  std::ostringstream os;
+  os << "scene[" << shapes_.size() << " shapes, " << emitters_.size() << " emitters]\n";
+  os << "  sensor: " << sensor_->toString() << "\n";
+  if (integrator_) os << "  integrator: " << integrator_->toString() << "\n";
+  for (auto& e : emitters_) os << "  emitter: " << e->toString() << "\n";
+  return os.str();
+}
+
+}  // namespace lp

@@ -1,0 +1,167 @@
+// `perspective`: Mitsuba's pinhole camera. Camera space looks along +z with +x to the left
+// and +y up; toWorld places it. Importance follows Veach's thesis (sec. 8.1.1) for a pinhole:
+// We = 1 / (A cos^4 theta) with A the image-plane area at unit distance, so that the
+// importance of the whole film integrates to one.
+#include "core/plugin/builtin.h"
+#include "core/plugin/plugin.h"
+#include "core/sensor/sensor.h"
+#include <sstream>
+
+namespace lp {
+
+void Sensor::readFilmAndSampler(const Properties& props) {
+  auto films = props.children(ObjectKind::Film);
+  auto samplers = props.children(ObjectKind::Sampler);
+  if (films.size() > 1 || samplers.size() > 1)
+    throw LoadError(props.location(), "a sensor takes one <film> and one <sampler>");
+  if (films.empty()) {
+    Properties fp("hdrfilm");
+    fp.setLocation(props.location());
+    films.push_back(PluginRegistry::instance().create(ObjectKind::Film, "hdrfilm", fp));
+  }
+  if (samplers.empty()) {
+    Properties sp("independent");
+    sp.setLocation(props.location());
+    samplers.push_back(PluginRegistry::instance().create(ObjectKind::Sampler, "independent", sp));
+  }
+  film_ = std::dynamic_pointer_cast<Film>(films[0]);
+  sampler_ = std::dynamic_pointer_cast<Sampler>(samplers[0]);
+}
+
+namespace {
+
+/// perspective sensor
+/// - fov (float): field of view in degrees, along fovAxis; or focalLength (string, "50mm")
+/// - fovAxis (string, "x"): x, y, diagonal, smaller, larger
+/// - nearClip (float, 1e-2), farClip (float, 1e4)
+/// - toWorld (transform): camera to world (Mitsuba's lookat convention)
+/// - (film child, hdrfilm 768x576), (sampler child, independent 4 spp)
+class PerspectiveCamera final : public Sensor {
+ public:
+  explicit PerspectiveCamera(const Properties& props) {
+    readFilmAndSampler(props);
+    toWorld_ = props.getTransform("toWorld", Transform());
+    nearClip_ = props.getFloat("nearClip", 1e-2f);
+    farClip_ = props.getFloat("farClip", 1e4f);
+    if (!(nearClip_ > 0.f) || !(farClip_ > nearClip_)) props.fail("nearClip", "need 0 < nearClip < farClip");
+    for (const char* key : {"shutterOpen", "shutterClose"}) props.markRead(key);
+    const Vec2i size = film_->size();
+    const float aspect = float(size.x) / float(size.y);
+    float fov;
+    std::string axis = props.getString("fovAxis", "x");
+    if (props.has("fov")) {
+      fov = props.getFloat("fov");
+    } else {
+      // A 35 mm-equivalent focal length spans the diagonal of a 36 x 24 mm frame.
+      const std::string fl = props.getString("focalLength", "50mm");
+      float mm = 0.f;
+      try {
+        mm = std::stof(fl);
+      } catch (...) {
+        props.fail("focalLength", "expected a length such as \"50mm\"");
+      }
+      fov = 2.f * std::atan(std::sqrt(36.f * 36.f + 24.f * 24.f) / (2.f * mm)) * 180.f / Pi;
+      axis = "diagonal";
+    }
+    if (!(fov > 0.f && fov < 180.f)) props.fail(props.has("fov") ? "fov" : "focalLength", "the field of view must lie in (0, 180) degrees");
+    const float t = std::tan(0.5f * fov * Pi / 180.f);
+    if (axis == "smaller") axis = aspect >= 1.f ? "y" : "x";
+    else if (axis == "larger") axis = aspect >= 1.f ? "x" : "y";
+    if (axis == "x") {
+      tanX_ = t;
+      tanY_ = t / aspect;
+    } else if (axis == "y") {
+      tanY_ = t;
+      tanX_ = t * aspect;
+    } else if (axis == "diagonal") {
+      const float diag = std::sqrt(aspect * aspect + 1.f);
+      tanX_ = t * aspect / diag;
+      tanY_ = t / diag;
+    } else {
+      props.fail("fovAxis", "must be x, y, diagonal, smaller or larger, not \"" + axis + "\"");
+    }
+    imagePlaneArea_ = 4.f * tanX_ * tanY_;
+    forward_ = glm::normalize(toWorld_.vector(Vec3(0, 0, 1)));
+    position_ = toWorld_.point(Point3(0.f));
+    fov_ = fov;
+    deltaPosition_ = true;
+  }
+
+  Spectrum sampleRay(const Point2& raster, const Point2&, Ray& ray) const override {
+    const Vec2i size = film_->size();
+    const Vec3 local = glm::normalize(Vec3((1.f - 2.f * raster.x / float(size.x)) * tanX_,
+                                           (1.f - 2.f * raster.y / float(size.y)) * tanY_, 1.f));
+    ray.o = position_;
+    ray.d = glm::normalize(toWorld_.vector(local));
+    ray.tMin = nearClip_ / local.z;
+    ray.tMax = farClip_ / local.z;
+    return Spectrum(1.f);
+  }
+
+  // Film position of a world direction leaving the camera; false outside the frame.
+  bool rasterOf(const Vec3& dirWorld, Point2& raster, float& cosTheta) const {
+    const Vec3 local = toWorld_.inverse().vector(dirWorld);
+    if (local.z <= 0.f) return false;
+    const Vec2i size = film_->size();
+    const float sx = 0.5f * (1.f - local.x / (local.z * tanX_));
+    const float sy = 0.5f * (1.f - local.y / (local.z * tanY_));
+    if (!(sx >= 0.f && sx < 1.f && sy >= 0.f && sy < 1.f)) return false;
+    raster = Point2(sx * float(size.x), sy * float(size.y));
+    cosTheta = local.z / glm::length(local);
+    return true;
+  }
+
+  Spectrum importance(float cosTheta) const {
+    const float c2 = cosTheta * cosTheta;
+    return Spectrum(1.f / (imagePlaneArea_ * c2 * c2));
+  }
+
+  Spectrum sampleDirect(const Point3& ref, const Point2&, SensorDirectSample& ds) const override {
+    ds.p = position_;
+    ds.d = position_ - ref;
+    const float dist2 = glm::dot(ds.d, ds.d);
+    if (!(dist2 > 0.f)) return Spectrum(0.f);
+    ds.dist = std::sqrt(dist2);
+    ds.d /= ds.dist;
+    ds.pdf = 1.f;
+    ds.delta = true;
+    float cosTheta;
+    if (!rasterOf(-ds.d, ds.raster, cosTheta)) return Spectrum(0.f);
+    if (ds.dist * cosTheta < nearClip_ || ds.dist * cosTheta > farClip_) return Spectrum(0.f);
+    // Like a point light: importance per solid angle (We cos) over the squared distance.
+    return importance(cosTheta) * (cosTheta / dist2);
+  }
+
+  Spectrum evalWe(const Ray& ray, Point2* raster) const override {
+    Point2 r;
+    float cosTheta;
+    if (!rasterOf(ray.d, r, cosTheta)) return Spectrum(0.f);
+    if (raster) *raster = r;
+    return importance(cosTheta);
+  }
+
+  void pdfWe(const Ray& ray, float& pdfPos, float& pdfDir) const override {
+    Point2 r;
+    float cosTheta;
+    pdfPos = 1.f;
+    pdfDir = rasterOf(ray.d, r, cosTheta) ? 1.f / (imagePlaneArea_ * cosTheta * cosTheta * cosTheta) : 0.f;
+  }
+
+  std::string toString() const override {
+    std::ostringstream os;
+    os << "perspective[fov=" << fov_ << ", film=" << film_->toString() << ", sampler=" << sampler_->toString() << "]";
+    return os.str();
+  }
+
+ private:
+  float tanX_ = 1.f, tanY_ = 1.f, imagePlaneArea_ = 4.f, fov_ = 90.f;
+  float nearClip_ = 1e-2f, farClip_ = 1e4f;
+  Vec3 forward_{0, 0, 1};
+  Point3 position_{0.f};
+};
+
+}  // namespace
+
+LP_REGISTER_BUILTIN(Sensor, "perspective", PerspectiveCamera, "Pinhole perspective camera (Mitsuba conventions).");
+
+}  // namespace lp

@@ -1,0 +1,130 @@
+// `sphere`: an analytic sphere (exact area and silhouette, which matters for small bright
+// sphere lights such as Veach's MIS scene). Direct sampling picks directions uniformly in the
+// cone the sphere subtends (PBRT 3rd ed., 14.2.2).
+#include "core/math/warp.h"
+#include "core/plugin/builtin.h"
+#include "core/shape/shape.h"
+#include <sstream>
+
+namespace lp {
+namespace {
+
+/// sphere shape
+/// - center (point, 0 0 0), radius (float, 1)
+/// - toWorld (transform): applied to center and radius (uniform scale only)
+/// - flipNormals (boolean, false): normals point inwards
+class SphereShape final : public Shape {
+ public:
+  explicit SphereShape(const Properties& props) {
+    readCommon(props);
+    const Transform toWorld = props.getTransform("toWorld", Transform());
+    center_ = toWorld.point(props.getPoint("center", Point3(0.f)));
+    const float r = props.getFloat("radius", 1.f);
+    if (!(r > 0.f)) props.fail("radius", "must be positive");
+    const Vec3 scaled = toWorld.vector(Vec3(r, 0.f, 0.f));
+    radius_ = glm::length(scaled);
+    flip_ = props.getBool("flipNormals", false);
+  }
+
+  Geometry geometry() const override { return Geometry::Analytic; }
+
+  void bounds(Point3& lo, Point3& hi) const override {
+    lo = center_ - Vec3(radius_);
+    hi = center_ + Vec3(radius_);
+  }
+
+  bool intersect(const Ray& ray, float& t, Point2& uv) const override {
+    // Quadratic in double precision: |o + t d - c|^2 = r^2.
+    const Vec3d o = Vec3d(ray.o) - Vec3d(center_), d = Vec3d(ray.d);
+    const double a = glm::dot(d, d), b = 2.0 * glm::dot(o, d), c = glm::dot(o, o) - double(radius_) * radius_;
+    const double disc = b * b - 4.0 * a * c;
+    if (disc < 0.0) return false;
+    const double sq = std::sqrt(disc);
+    const double q = b < 0.0 ? -0.5 * (b - sq) : -0.5 * (b + sq);
+    double t0 = q / a, t1 = c / q;
+    if (t0 > t1) std::swap(t0, t1);
+    double hit = t0;
+    if (!(hit > ray.tMin && hit < ray.tMax)) hit = t1;
+    if (!(hit > ray.tMin && hit < ray.tMax)) return false;
+    t = float(hit);
+    uv = Point2(0.f);
+    return true;
+  }
+
+  void fillInteraction(const Ray& ray, float t, uint32_t, const Point2&, SurfaceInteraction& si) const override {
+    si.t = t;
+    si.shape = this;
+    si.primIndex = 0;
+    Vec3 local = glm::normalize(ray.at(t) - center_);
+    si.p = center_ + radius_ * local;  // re-projected onto the surface
+    const float phi = std::atan2(local.y, local.x);
+    const float theta = std::acos(std::clamp(local.z, -1.f, 1.f));
+    si.uv = Point2((phi < 0.f ? phi + 2.f * Pi : phi) * Inv2Pi, theta * InvPi);
+    si.dpdu = Vec3(-local.y, local.x, 0.f) * (2.f * Pi * radius_);
+    if (glm::dot(si.dpdu, si.dpdu) < 1e-12f) coordinateSystem(local, si.dpdu, si.dpdv);
+    const Normal3 n = flip_ ? -local : local;
+    si.ng = n;
+    Vec3 s = glm::normalize(si.dpdu - n * glm::dot(n, si.dpdu));
+    si.shading = Frame(s, glm::cross(n, s), n);
+    si.dpdv = glm::cross(n, si.dpdu);
+    si.wi = si.toLocal(-ray.d);
+  }
+
+  float area() const override { return 4.f * Pi * radius_ * radius_; }
+
+  void samplePosition(const Point2& u, PositionSample& ps) const override {
+    const Vec3 d = warp::squareToUniformSphere(u);
+    ps.p = center_ + radius_ * d;
+    ps.n = flip_ ? -d : d;
+    ps.uv = Point2(0.f);
+    ps.pdf = 1.f / area();
+  }
+
+  bool sampleDirect(const Point3& ref, const Point2& u, PositionSample& ps, float& pdfSolidAngle) const override {
+    const Vec3 toCenter = center_ - ref;
+    const float dist2 = glm::dot(toCenter, toCenter);
+    if (dist2 <= radius_ * radius_ * 1.00001f) return Shape::sampleDirect(ref, u, ps, pdfSolidAngle);
+    const float dist = std::sqrt(dist2);
+    const float sinThetaMax2 = radius_ * radius_ / dist2;
+    const float cosThetaMax = safeSqrt(1.f - sinThetaMax2);
+    const Frame frame(toCenter / dist);
+    const Vec3 dir = frame.toWorld(warp::squareToUniformCone(u, cosThetaMax));
+    // Nearest intersection of the sampled direction with the sphere (robust near grazing angles).
+    const float b = glm::dot(dir, toCenter);
+    const float disc = std::max(0.f, b * b - (dist2 - radius_ * radius_));
+    const float t = b - std::sqrt(disc);
+    const Vec3 local = glm::normalize(ref + t * dir - center_);
+    ps.p = center_ + radius_ * local;
+    ps.n = flip_ ? -local : local;
+    ps.uv = Point2(0.f);
+    ps.pdf = 1.f / area();
+    pdfSolidAngle = warp::squareToUniformConePdf(cosThetaMax);
+    return std::isfinite(pdfSolidAngle);
+  }
+
+  float pdfDirect(const Point3& ref, const Point3& p, const Normal3& n) const override {
+    const Vec3 toCenter = center_ - ref;
+    const float dist2 = glm::dot(toCenter, toCenter);
+    if (dist2 <= radius_ * radius_ * 1.00001f) return Shape::pdfDirect(ref, p, n);
+    const float cosThetaMax = safeSqrt(1.f - radius_ * radius_ / dist2);
+    return warp::squareToUniformConePdf(cosThetaMax);
+  }
+
+  std::string toString() const override {
+    std::ostringstream os;
+    os << "sphere[center=(" << center_.x << ", " << center_.y << ", " << center_.z << "), radius=" << radius_
+       << (emitter_ ? ", emitter" : "") << "]";
+    return os.str();
+  }
+
+ private:
+  Point3 center_{0.f};
+  float radius_ = 1.f;
+  bool flip_ = false;
+};
+
+}  // namespace
+
+LP_REGISTER_BUILTIN(Shape, "sphere", SphereShape, "Analytic sphere.");
+
+}  // namespace lp
