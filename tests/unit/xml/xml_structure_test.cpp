@@ -156,3 +156,11 @@ TEST(XmlStructure, PluginsNamedListsEachPairOnceInFileOrder) {
       {ObjectKind::Emitter, "area"}};
   EXPECT_EQ(pluginsNamed(*root), expected);
 }
+
+TEST(XmlStructure, LocationsSurviveByteOrderMarksAndCrLf) {
+  const std::string text = "\xEF\xBB\xBF<scene version=\"0.6.0\">\r\n  <shape type=\"cube\"/>\r\n  <float name=\"x\" value=\"?\"/>\r\n</scene>";
+  const std::string message = lptest::loadErrorOf([&] { parseSceneString(text, "bom.xml"); });
+  EXPECT_EQ(message.rfind("bom.xml:3:19: error:", 0), 0u) << message;
+  const auto root = parseSceneString(text.substr(0, text.find("  <float")) + "</scene>", "bom.xml");
+  EXPECT_EQ(root->children.at(0).node->location.str(), "bom.xml:2:3");
+}
