@@ -1,0 +1,1 @@
+// Further sunsky/ sources, compiled through envmap.cpp (see the note there).
