@@ -1,0 +1,38 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!-- Furnace test: a closed box whose inside surfaces all emit radiance `Le` and reflect
+     diffusely with albedo `albedo`. Seen from anywhere inside, every pixel converges to
+     Le / (1 - albedo) (the Neumann series Le * sum albedo^k). -->
+<scene version="0.6.0">
+	<default name="integrator" value="path"/>
+	<default name="spp" value="64"/>
+	<default name="albedo" value="0.5"/>
+	<default name="Le" value="1"/>
+	<default name="maxDepth" value="-1"/>
+	<default name="width" value="32"/>
+	<default name="height" value="32"/>
+
+	<integrator type="$integrator">
+		<integer name="maxDepth" value="$maxDepth"/>
+	</integrator>
+
+	<sensor type="perspective">
+		<float name="fov" value="70"/>
+		<transform name="toWorld">
+			<lookat origin="0.2, -0.3, 0.5" target="-0.4, 0.2, -1" up="0, 1, 0"/>
+		</transform>
+		<sampler type="independent">
+			<integer name="sampleCount" value="$spp"/>
+		</sampler>
+		<film type="hdrfilm">
+			<integer name="width" value="$width"/>
+			<integer name="height" value="$height"/>
+			<rfilter type="box"/>
+		</film>
+	</sensor>
+
+	<shape type="cube">
+		<boolean name="flipNormals" value="true"/>
+		<bsdf type="diffuse"><float name="reflectance" value="$albedo"/></bsdf>
+		<emitter type="area"><float name="radiance" value="$Le"/></emitter>
+	</shape>
+</scene>
