@@ -1,0 +1,124 @@
+// Bump mapping: a height texture tilts the shading normal as if the surface were displaced by it,
+// and the nested BSDF is evaluated in the tilted frame. Parameters as Mitsuba 0.6's `bumpmap`.
+// J. F. Blinn, "Simulation of Wrinkled Surfaces", SIGGRAPH 1978: the displaced surface
+// P = p + d(u, v) n has tangents dp/du + (dd/du) n and dp/dv + (dd/dv) n (the term d dn/du is
+// dropped: the hit carries no normal derivatives, and bumps are small).
+#include "core/bsdf/bsdf.h"
+#include "core/plugin/plugin.h"
+#include "core/texture/texture.h"
+
+namespace lp {
+namespace {
+
+class BumpMap final : public BSDF {
+ public:
+  explicit BumpMap(const Properties& props) {
+    auto nested = props.children(ObjectKind::BSDF);
+    auto textures = props.children(ObjectKind::Texture);
+    if (nested.size() != 1) throw LoadError(props.location(), "bumpmap needs exactly one nested BSDF");
+    if (textures.size() != 1) throw LoadError(props.location(), "bumpmap needs exactly one nested texture (the height)");
+    nested_ = std::dynamic_pointer_cast<const BSDF>(nested[0]);
+    height_ = std::dynamic_pointer_cast<const Texture>(textures[0]);
+    flags_ = nested_->flags() | BSDFFlag::SpatiallyVarying;
+  }
+
+  Spectrum albedo(const SurfaceInteraction& si) const override { return nested_->albedo(si); }
+  std::string toString() const override { return "bumpmap[height=" + height_->toString() + ", " + nested_->toString() + "]"; }
+
+  // The shading frame tilted by the height texture's gradient (central differences in uv).
+  Frame perturbedFrame(const SurfaceInteraction& si) const;
+
+ protected:
+  // Local directions of the outer frame -> local directions of the perturbed frame.
+  static Vec3 toPerturbed(const SurfaceInteraction& si, const Frame& f, const Vec3& v) {
+    return f.toLocal(si.shading.toWorld(v));
+  }
+  static Vec3 fromPerturbed(const SurfaceInteraction& si, const Frame& f, const Vec3& v) {
+    return si.shading.toLocal(f.toWorld(v));
+  }
+  static SurfaceInteraction withFrame(const SurfaceInteraction& si, const Frame& f) {
+    SurfaceInteraction out = si;
+    out.shading = f;
+    out.wi = toPerturbed(si, f, si.wi);
+    return out;
+  }
+  // BSDF::eval/sample apply the importance-mode shading-normal correction for the outer normal;
+  // this factor turns it into the correction for the bumped normal n' (Veach's thesis, eq. 5.19):
+  // |wi.n'| |wo.ns| / (|wo.n'| |wi.ns|).
+  static float correctionRatio(const Vec3& wi, const Vec3& wo, const Vec3& wiBumped, const Vec3& woBumped) {
+    const float den = std::abs(woBumped.z) * std::abs(wi.z);
+    return den > 0.f ? std::abs(wiBumped.z) * std::abs(wo.z) / den : 0.f;
+  }
+
+  Spectrum evalLocal(const SurfaceInteraction& si, const Vec3& wi, const Vec3& wo, TransportMode m) const override {
+    const Frame f = perturbedFrame(si);
+    const Vec3 wiB = toPerturbed(si, f, wi), woB = toPerturbed(si, f, wo);
+    Spectrum value = TwoSidedAccess::eval(*nested_, withFrame(si, f), wiB, woB, m);
+    if (m == TransportMode::Importance) value *= correctionRatio(wi, wo, wiB, woB);
+    return value;
+  }
+  float pdfLocal(const SurfaceInteraction& si, const Vec3& wi, const Vec3& wo, TransportMode m) const override {
+    // A rotation of the frame preserves solid angle: the density carries over unchanged.
+    const Frame f = perturbedFrame(si);
+    return TwoSidedAccess::pdf(*nested_, withFrame(si, f), toPerturbed(si, f, wi), toPerturbed(si, f, wo), m);
+  }
+  bool sampleLocal(const SurfaceInteraction& si, const Vec3& wi, float uLobe, const Point2& u, TransportMode m,
+                   BSDFSample& out) const override {
+    const Frame f = perturbedFrame(si);
+    const Vec3 wiB = toPerturbed(si, f, wi);
+    if (!TwoSidedAccess::sample(*nested_, withFrame(si, f), wiB, uLobe, u, m, out)) return false;
+    const Vec3 woB = out.wo;
+    out.wo = fromPerturbed(si, f, woB);
+    if (m == TransportMode::Importance) out.weight *= correctionRatio(wi, out.wo, wiB, woB);
+    return true;
+  }
+
+ private:
+  std::shared_ptr<const BSDF> nested_;
+  TexturePtr height_;
+};
+
+Frame BumpMap::perturbedFrame(const SurfaceInteraction& si) const {
+  // Step in uv for the central differences: small against texture features, large against float
+  // round-off of the height values.
+  constexpr float h = 1e-3f;
+  SurfaceInteraction shifted = si;
+  auto heightAt = [&](float du, float dv) {
+    shifted.uv = si.uv + Point2(du, dv);
+    shifted.p = si.p + du * si.dpdu + dv * si.dpdv;
+    return height_->evalFloat(shifted);
+  };
+  const float dHdu = (heightAt(h, 0.f) - heightAt(-h, 0.f)) / (2.f * h);
+  const float dHdv = (heightAt(0.f, h) - heightAt(0.f, -h)) / (2.f * h);
+
+  const Vec3 n = si.shading.n;
+  // Tangents projected into the shading plane, so the unbumped result is the shading normal
+  // itself (and not tilted towards the geometric normal of an interpolated mesh).
+  Vec3 dpdu = si.dpdu - n * glm::dot(n, si.dpdu);
+  Vec3 dpdv = si.dpdv - n * glm::dot(n, si.dpdv);
+  if (glm::length(glm::cross(dpdu, dpdv)) < 1e-12f) {
+    dpdu = si.shading.s;  // no usable parametrisation: unit tangents of the shading frame
+    dpdv = si.shading.t;
+  }
+  Vec3 bumped = glm::cross(dpdu + n * dHdu, dpdv + n * dHdv);
+  const float len = glm::length(bumped);
+  if (!(len > 0.f) || !std::isfinite(len)) return si.shading;
+  bumped /= len;
+  if (glm::dot(bumped, n) < 0.f) bumped = -bumped;
+  // Tangent: dp/du of the displaced surface, made orthogonal to the new normal (Gram-Schmidt).
+  Vec3 s = dpdu + n * dHdu;
+  s -= bumped * glm::dot(bumped, s);
+  const float sLen = glm::length(s);
+  if (!(sLen > 1e-12f)) return Frame(bumped);
+  s /= sLen;
+  return Frame(s, glm::cross(bumped, s), bumped);
+}
+
+}  // namespace
+}  // namespace lp
+
+LP_EXPORT_PLUGIN(bsdf, "bumpmap", lp::BumpMap,
+                 "Bump mapping: tilts the shading frame by the gradient of a height texture.\n"
+                 "- (texture child): the height (displacement along the normal, in scene units per uv unit);\n"
+                 "  the mean of its channels is used\n"
+                 "- (bsdf child): the BSDF evaluated in the tilted frame")
