@@ -35,9 +35,18 @@ struct NamedConductor {
 // would blur sharp absorption edges such as copper's near 580 nm into darker, less saturated
 // colours; single wavelengths keep the measured normal-incidence reflectance per channel.)
 // Data: the refractiveindex.info database (public domain, CC0), from these sources:
-//   Cu, Au, Ag: P. B. Johnson and R. W. Christy, Phys. Rev. B 6, 4370 (1972).
+//   Ag, Au, Cu: P. B. Johnson and R. W. Christy, Phys. Rev. B 6, 4370 (1972).
+//   Cr:         P. B. Johnson and R. W. Christy, Phys. Rev. B 9, 5056 (1974).
+//   Al:         A. D. Rakic, Appl. Opt. 34, 4755 (1995).
+//   W:          J. H. Weaver, C. G. Olson, D. W. Lynch, Phys. Rev. B 12, 1293 (1975).
+// Mitsuba 0.6 ships further names (Be, Hg, Ir, Mo, Rh, Ta, ...) that are not tabulated here yet.
 const NamedConductor kConductors[] = {
+    {"Ag", {0.05804f, 0.05958f, 0.04688f}, {4.094f, 3.597f, 2.803f}},
+    {"Al", {1.314f, 1.015f, 0.686f}, {7.296f, 6.627f, 5.635f}},
+    {"Au", {0.2257f, 0.4241f, 1.332f}, {3.192f, 2.472f, 1.869f}},
+    {"Cr", {3.18f, 3.181f, 2.456f}, {3.3f, 3.329f, 3.21f}},
     {"Cu", {0.3784f, 1.007f, 1.247f}, {3.107f, 2.582f, 2.456f}},
+    {"W", {3.576f, 3.522f, 3.325f}, {2.879f, 2.741f, 2.574f}},
     // Perfect mirror: with eta = 0 and k = 1 the exact conductor Fresnel term is 1 at every angle.
     {"none", {0.f, 0.f, 0.f}, {1.f, 1.f, 1.f}},
 };
@@ -100,8 +109,10 @@ float lookupIOR(const Properties& props, const std::string& key, const std::stri
 }
 
 bool lookupConductor(const std::string& name, Spectrum& eta, Spectrum& k) {
+  // Case-insensitive, so "none", "None", "au" and "Au" all work.
+  const std::string key = lowercase(name);
   for (const auto& c : kConductors)
-    if (name == c.name) {
+    if (key == lowercase(c.name)) {
       eta = c.eta;
       k = c.k;
       return true;
