@@ -1,0 +1,55 @@
+// Rendering helpers for tests: load a scene file with -D style defines and render it in
+// process with a given integrator, spp, seed and thread count.
+#pragma once
+#include "common/paths.h"
+#include "core/image/compare.h"
+#include "core/image/image.h"
+#include "core/render/renderer.h"
+#include "core/scene/builder.h"
+#include <memory>
+#include <string>
+#include <tbb/global_control.h>
+
+namespace lptest {
+
+struct RenderRequest {
+  std::string scene;
+  std::string integrator;  // empty: the scene's
+  lp::Defines defines;
+  uint32_t spp = 16;
+  uint64_t seed = 0;
+  int threads = 2;
+};
+
+inline lp::RenderResult renderScene(const RenderRequest& r) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, size_t(r.threads));
+  lp::BuildOptions options;
+  options.integratorOverride = r.integrator;
+  std::shared_ptr<lp::Scene> scene = lp::loadScene(r.scene, r.defines, options);
+  scene->sensor().sampler().setSeed(r.seed);
+  lp::RenderOptions ro;
+  ro.spp = r.spp;
+  ro.sppGiven = true;
+  ro.progress = false;
+  return lp::render(*scene, ro);
+}
+
+inline lp::Image renderImage(const RenderRequest& r) { return renderScene(r).image; }
+
+// The references of ../shared/references for a bench file key (e.g. "cornell-box-bdpt-2048spp").
+struct Reference {
+  lp::Image full, halfA, halfB;
+};
+inline Reference loadReference(const std::string& name) {
+  const std::string base = sharedDir() + "/references/" + name;
+  return Reference{lp::readImage(base + ".exr"), lp::readImage(base + "-halfA.exr"), lp::readImage(base + "-halfB.exr")};
+}
+
+inline lp::BiasTestResult biasTest(const lp::Image& a1, const lp::Image& a2, const Reference& ref, double scale = 1.0) {
+  lp::BiasTestOptions options;
+  options.scale = scale;
+  return lp::runBiasTest({{a1, "render 1"}, {a2, "render 2"}, {ref.full, "reference"}, {ref.halfA, "half A"}, {ref.halfB, "half B"}},
+                         options);
+}
+
+}  // namespace lptest
