@@ -52,7 +52,9 @@ class SpotEmitter final : public Emitter {
     rs.n = Normal3(0.f);
     rs.pdfPos = 1.f;
     rs.pdfDir = warp::squareToUniformConePdf(cosCutoff_);
-    return intensity_ * profile(local) / rs.pdfDir;
+    // The profile of the direction actually returned, so that the weight agrees with what
+    // sampleDirect() reports for a point on this ray.
+    return emitted(rs.ray.d) / rs.pdfDir;
   }
   void pdfRay(const Point3&, const Normal3&, const Vec3& d, float& pdfPos, float& pdfDir) const override {
     pdfPos = 1.f;

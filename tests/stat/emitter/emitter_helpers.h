@@ -1,0 +1,166 @@
+// Helpers for the emitter tests: emitters built through the registry, chi-square samplers for
+// sampleDirect() and sampleRay(), and the consistency checks every emitter must pass.
+#pragma once
+#include "core/emitter/emitter.h"
+#include "core/math/rng.h"
+#include "core/plugin/plugin.h"
+#include "stat/common/chi2.h"
+#include <gtest/gtest.h>
+#include <filesystem>
+#include <memory>
+#include <cstdio>
+#include <sstream>
+#include <unistd.h>
+
+namespace lptest {
+
+// All chi-square tests of this binary, for the Sidak correction.
+constexpr int kEmitterChi2Tests = 9;
+
+inline Chi2Options emitterChi2Options(uint64_t seed) {
+  Chi2Options o;
+  o.sampleCount = 200000;
+  o.testCount = kEmitterChi2Tests;
+  o.seed = seed;
+  return o;
+}
+
+inline std::shared_ptr<lp::Emitter> makeEmitter(const std::string& name, const lp::Properties& props,
+                                                const lp::Point3& center = lp::Point3(1, 2, 3), float radius = 5.f) {
+  auto obj = lp::PluginRegistry::instance().create(lp::ObjectKind::Emitter, name, props);
+  auto emitter = std::dynamic_pointer_cast<lp::Emitter>(obj);
+  if (!emitter) throw std::runtime_error(name + " did not create an emitter");
+  emitter->setSceneBounds(center, radius);
+  return emitter;
+}
+
+inline std::string scratchDir() {
+  static const std::string dir = [] {
+    const auto p = std::filesystem::temp_directory_path() / ("lp_emitter_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(p);
+    return p.string();
+  }();
+  return dir;
+}
+
+// sampleDirect() directions seen from `ref` against pdfDirect().
+inline DirectionSampler directSampler(const lp::Emitter& e, const lp::Point3& ref) {
+  DirectionSampler s;
+  s.sample = [&e, ref](const lp::Point2& u, float, lp::Vec3& dir, bool& isDelta) {
+    lp::EmitterDirectSample ds;
+    const lp::Spectrum v = e.sampleDirect(ref, u, ds);
+    if (lp::isBlack(v) || !(ds.pdf > 0.f)) return false;
+    dir = ds.d;
+    isDelta = ds.delta;
+    return true;
+  };
+  s.pdf = [&e, ref](const lp::Vec3& dir) {
+    lp::EmitterDirectSample ds;
+    ds.d = dir;
+    ds.p = ref + 1e6f * dir;
+    ds.n = -dir;
+    ds.dist = lp::Infinity;
+    return double(e.pdfDirect(ref, ds));
+  };
+  return s;
+}
+
+// sampleRay() directions against pdfRay()'s pdfDir; the position numbers come from their own
+// generator.
+inline DirectionSampler raySampler(const lp::Emitter& e, uint64_t seed) {
+  auto rng = std::make_shared<lp::PCG32>(seed, 99);
+  DirectionSampler s;
+  s.sample = [&e, rng](const lp::Point2& u, float, lp::Vec3& dir, bool& isDelta) {
+    lp::EmitterRaySample rs;
+    const lp::Point2 uPos(rng->nextFloat(), rng->nextFloat());
+    const lp::Spectrum w = e.sampleRay(uPos, u, rs);
+    if (lp::isBlack(w) || !(rs.pdfDir > 0.f)) return false;
+    dir = rs.ray.d;
+    isDelta = false;
+    return true;
+  };
+  s.pdf = [&e](const lp::Vec3& dir) {
+    float pdfPos = 0.f, pdfDir = 0.f;
+    e.pdfRay(lp::Point3(0.f), lp::Normal3(0.f), dir, pdfPos, pdfDir);
+    return double(pdfDir);
+  };
+  return s;
+}
+
+inline void expectChi2(const DirectionSampler& s, uint64_t seed, const std::string& what) {
+  const Chi2Result r = chi2Test(s, emitterChi2Options(seed));
+  std::printf("  %s: chi2 %.1f, dof %d, p-value %.3f (threshold %.2g), pdf integral %.5f\n", what.c_str(),
+              r.statistic, r.degreesOfFreedom, r.pValue, r.threshold, r.pdfIntegral);
+  EXPECT_TRUE(r.passed) << what << "\n" << r.report;
+  EXPECT_NEAR(r.pdfIntegral, 1.0, 2e-3) << what;
+  EXPECT_LT(r.failedFraction, 1e-3) << what;
+}
+
+inline bool relativelyEqual(const lp::Spectrum& a, const lp::Spectrum& b, float tol) {
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(a[c] - b[c]) > tol * std::max(std::abs(a[c]), std::abs(b[c])) + 1e-30f) return false;
+  return true;
+}
+
+inline bool relativelyEqual(float a, float b, float tol) {
+  return std::abs(a - b) <= tol * std::max(std::abs(a), std::abs(b)) + 1e-30f;
+}
+
+inline std::string str(const lp::Vec3& v) {
+  std::ostringstream os;
+  os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+  return os.str();
+}
+
+// For an emitter at infinity: every direct sample's value equals evalEnvironment(d) / pdfDirect
+// and its pdf equals pdfDirect (relative 1e-4); the sample point lies beyond the scene.
+inline void expectInfiniteDirectConsistent(const lp::Emitter& e, const lp::Point3& center, float radius) {
+  lp::PCG32 rng(5, 6);
+  int checked = 0;
+  for (const lp::Point3& ref : {center, center + lp::Vec3(0.5f * radius, 0.f, 0.f), center - lp::Vec3(0, 0, radius)}) {
+    for (int i = 0; i < 20000; ++i) {
+      lp::EmitterDirectSample ds;
+      const lp::Spectrum v = e.sampleDirect(ref, lp::Point2(rng.nextFloat(), rng.nextFloat()), ds);
+      if (lp::isBlack(v)) continue;
+      const float pdf = e.pdfDirect(ref, ds);
+      ASSERT_TRUE(relativelyEqual(ds.pdf, pdf, 1e-4f)) << ds.pdf << " vs " << pdf << " at d=" << str(ds.d);
+      ASSERT_TRUE(relativelyEqual(v, e.evalEnvironment(ds.d) / pdf, 1e-4f)) << str(v) << " d=" << str(ds.d);
+      ASSERT_NEAR(glm::length(ds.d), 1.f, 1e-5f);
+      ASSERT_FALSE(std::isfinite(ds.dist));
+      ASSERT_GT(glm::length(ds.p - center), radius);
+      ASSERT_FALSE(ds.delta);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 50000);
+}
+
+// For an emitter at infinity: sampleRay() weights equal Le * cos / (pdfPos * pdfDir) with
+// Le = evalEnvironment(-d) and cos = 1 (the disk faces the ray), pdfRay() reproduces both
+// densities, pdfPos = 1 / (pi R^2), and origins lie on the disk of radius R at distance R
+// beyond the centre, facing the scene.
+inline void expectInfiniteRaysConsistent(const lp::Emitter& e, const lp::Point3& center, float radius) {
+  lp::PCG32 rng(8, 9);
+  for (int i = 0; i < 20000; ++i) {
+    lp::EmitterRaySample rs;
+    const lp::Spectrum w = e.sampleRay(lp::Point2(rng.nextFloat(), rng.nextFloat()),
+                                       lp::Point2(rng.nextFloat(), rng.nextFloat()), rs);
+    if (lp::isBlack(w)) continue;
+    const lp::Vec3 d = rs.ray.d;
+    ASSERT_NEAR(glm::length(d), 1.f, 1e-5f);
+    EXPECT_NEAR(rs.pdfPos, 1.f / (lp::Pi * radius * radius), 1e-6f * rs.pdfPos);
+    float pdfPos = 0.f, pdfDir = 0.f;
+    e.pdfRay(rs.ray.o, rs.n, d, pdfPos, pdfDir);
+    ASSERT_TRUE(relativelyEqual(pdfPos, rs.pdfPos, 1e-5f));
+    ASSERT_TRUE(relativelyEqual(pdfDir, rs.pdfDir, 1e-4f)) << pdfDir << " vs " << rs.pdfDir;
+    const float cosine = std::abs(glm::dot(rs.n, d));
+    ASSERT_NEAR(cosine, 1.f, 1e-5f);
+    const lp::Spectrum expected = e.evalEnvironment(-d) * cosine / (rs.pdfPos * rs.pdfDir);
+    ASSERT_TRUE(relativelyEqual(w, expected, 1e-4f)) << str(w) << " vs " << str(expected);
+    const lp::Point3 diskCentre = center - radius * d;
+    ASSERT_NEAR(glm::dot(rs.ray.o - diskCentre, d), 0.f, 1e-4f * radius);
+    ASSERT_LE(glm::length(rs.ray.o - diskCentre), radius * (1.f + 1e-5f));
+  }
+}
+
+}  // namespace lptest
