@@ -1,0 +1,1 @@
+lp_add_test(test_core LABELS unit SOURCES sampler_test.cpp shape_sampling_test.cpp film_test.cpp ray_offset_test.cpp)
