@@ -42,20 +42,21 @@ class BumpMap final : public BSDF {
     out.wi = toPerturbed(si, f, si.wi);
     return out;
   }
-  // BSDF::eval/sample apply the importance-mode shading-normal correction for the outer normal;
-  // this factor turns it into the correction for the bumped normal n' (Veach's thesis, eq. 5.19):
-  // |wi.n'| |wo.ns| / (|wo.n'| |wi.ns|).
-  static float correctionRatio(const Vec3& wi, const Vec3& wo, const Vec3& wiBumped, const Vec3& woBumped) {
-    const float den = std::abs(woBumped.z) * std::abs(wi.z);
-    return den > 0.f ? std::abs(wiBumped.z) * std::abs(wo.z) / den : 0.f;
+  // The nested BSDF's cosines are taken about the bumped normal n', the integrator's about the
+  // outer shading normal ns. In radiance mode the outer BSDF is f' |wo.n'| / |wo.ns|, so that
+  // f |wo.ns| / pdf is the nested sample weight. In importance mode the adjoint of that BSDF
+  // (Veach's thesis, sec. 5.3, eq. 5.19) is f' |wi.n'| / |wi.ns| times the correction for ns that
+  // BSDF::eval/sample apply on top.
+  static float cosineRatio(const Vec3& wi, const Vec3& wo, const Vec3& wiB, const Vec3& woB, TransportMode m) {
+    const Vec3& outer = m == TransportMode::Radiance ? wo : wi;
+    const Vec3& inner = m == TransportMode::Radiance ? woB : wiB;
+    return outer.z != 0.f ? std::abs(inner.z) / std::abs(outer.z) : 0.f;
   }
 
   Spectrum evalLocal(const SurfaceInteraction& si, const Vec3& wi, const Vec3& wo, TransportMode m) const override {
     const Frame f = perturbedFrame(si);
     const Vec3 wiB = toPerturbed(si, f, wi), woB = toPerturbed(si, f, wo);
-    Spectrum value = TwoSidedAccess::eval(*nested_, withFrame(si, f), wiB, woB, m);
-    if (m == TransportMode::Importance) value *= correctionRatio(wi, wo, wiB, woB);
-    return value;
+    return TwoSidedAccess::eval(*nested_, withFrame(si, f), wiB, woB, m) * cosineRatio(wi, wo, wiB, woB, m);
   }
   float pdfLocal(const SurfaceInteraction& si, const Vec3& wi, const Vec3& wo, TransportMode m) const override {
     // A rotation of the frame preserves solid angle: the density carries over unchanged.
@@ -69,7 +70,12 @@ class BumpMap final : public BSDF {
     if (!TwoSidedAccess::sample(*nested_, withFrame(si, f), wiB, uLobe, u, m, out)) return false;
     const Vec3 woB = out.wo;
     out.wo = fromPerturbed(si, f, woB);
-    if (m == TransportMode::Importance) out.weight *= correctionRatio(wi, out.wo, wiB, woB);
+    // weight = eval * |wo.ns| / pdf with eval as above: the nested weight f' |wo.n'| / pdf, times
+    // |wi.n'| |wo.ns| / (|wi.ns| |wo.n'|) in importance mode.
+    if (m == TransportMode::Importance) {
+      const float den = std::abs(wi.z) * std::abs(woB.z);
+      out.weight *= den > 0.f ? std::abs(wiB.z) * std::abs(out.wo.z) / den : 0.f;
+    }
     return true;
   }
 

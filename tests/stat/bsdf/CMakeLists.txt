@@ -5,4 +5,7 @@ lp_add_test(stat_bsdf_smooth LABELS stat TIMEOUT 300 SOURCES
   ${BSDF_STAT_COMMON}
   test_chi2_self.cpp
   test_fresnel.cpp
-  test_diffuse.cpp)
+  test_diffuse.cpp
+  test_delta.cpp
+  test_plastic_roughdiffuse.cpp
+  test_mask_bumpmap.cpp)
