@@ -1,5 +1,6 @@
 // Lambertian reflection, one-sided like Mitsuba's `diffuse` (wrap it in `twosided` for both sides).
 #include "core/bsdf/bsdf.h"
+#include "core/log.h"
 #include "core/math/warp.h"
 #include "core/plugin/plugin.h"
 #include "core/texture/texture.h"
@@ -13,8 +14,9 @@ class Diffuse final : public BSDF {
     // Mitsuba 0.6 accepts both names for the albedo.
     const std::string key = props.has("reflectance") ? "reflectance" : "diffuseReflectance";
     reflectance_ = getTexture(props, key, 0.5f);
+    // Mitsuba 0.6 accepts such values, so this is a warning (an error only under -w).
     if (reflectance_->isConstant() && reflectance_->maximum() > 1.f)
-      logWarningOnce(props, key);
+      logWarning(props.location(key), "\"" + key + "\": a diffuse reflectance above 1 creates energy; use values in [0, 1]");
     flags_ = BSDFFlag::DiffuseReflection | BSDFFlag::FrontSideOnly |
              (reflectance_->isConstant() ? 0u : uint32_t(BSDFFlag::SpatiallyVarying));
   }
@@ -44,13 +46,8 @@ class Diffuse final : public BSDF {
   }
 
  private:
-  static void logWarningOnce(const Properties& props, const std::string& key);
   TexturePtr reflectance_;
 };
-
-void Diffuse::logWarningOnce(const Properties& props, const std::string& key) {
-  throw LoadError(props.location(key), "\"" + key + "\": a diffuse reflectance above 1 creates energy; use values in [0, 1]");
-}
 
 }  // namespace
 }  // namespace lp
