@@ -35,6 +35,7 @@ int parseOptions(int argc, char** argv, Options& o) {
       ("strict,w", "treat warnings (e.g. unused parameters) as errors")
       ("verbose,v", "print the resolved scene configuration")
       ("list-plugins", "list the available plugins with their parameters and exit")
+      ("plugin-docs", "print the plugin reference as Markdown (docs/plugins.md) and exit")
       ("check", "load the scene and report problems (including every missing plugin) without rendering");
   po::options_description hidden;
   hidden.add_options()("scene", po::value<std::vector<std::string>>(&o.scenes), "scene files");
@@ -63,6 +64,7 @@ int parseOptions(int argc, char** argv, Options& o) {
   o.warningsAreErrors = vm.count("strict") > 0;
   o.verbose = vm.count("verbose") > 0;
   o.listPlugins = vm.count("list-plugins") > 0;
+  o.pluginDocs = vm.count("plugin-docs") > 0;
   o.checkOnly = vm.count("check") > 0;
   for (const std::string& d : defines) {
     const size_t eq = d.find('=');
@@ -100,7 +102,7 @@ int parseOptions(int argc, char** argv, Options& o) {
   }
   o.timeLimit = timeLimit;
   o.writeInterval = writeInterval;
-  if (o.scenes.empty() && !o.listPlugins) {
+  if (o.scenes.empty() && !o.listPlugins && !o.pluginDocs) {
     std::cerr << "lightpath: no scene file given\n" << usage << "Try 'lightpath --help'.\n";
     return 2;
   }

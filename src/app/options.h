@@ -23,6 +23,7 @@ struct Options {
   bool warningsAreErrors = false;           // -w
   bool verbose = false;                     // -v
   bool listPlugins = false;                 // --list-plugins
+  bool pluginDocs = false;                  // --plugin-docs
   bool checkOnly = false;                   // --check: load the scene, report, render nothing
 };
 

@@ -94,6 +94,6 @@ class AreaEmitter final : public Emitter {
 
 }  // namespace
 
-LP_REGISTER_BUILTIN(Emitter, "area", AreaEmitter, "One-sided area emitter on the shape that contains it.");
+LP_REGISTER_BUILTIN(Emitter, "area", AreaEmitter, "One-sided area emitter on the shape that contains it (emits on the normal's side).\n- radiance (spectrum or texture, 1): emitted radiance\n- samplingWeight (float, 1): factor on its share in light selection (shares are by power)");
 
 }  // namespace lp

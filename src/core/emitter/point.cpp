@@ -62,6 +62,6 @@ class PointEmitter final : public Emitter {
 
 }  // namespace
 
-LP_REGISTER_BUILTIN(Emitter, "point", PointEmitter, "Isotropic point light.");
+LP_REGISTER_BUILTIN(Emitter, "point", PointEmitter, "Isotropic point light.\n- position (point) or toWorld (transform): where it is\n- intensity (spectrum, 1): radiant intensity, W/sr\n- samplingWeight (float, 1)");
 
 }  // namespace lp

@@ -157,7 +157,13 @@ class HDRFilm final : public Film {
 };
 }  // namespace
 
-LP_REGISTER_BUILTIN(Film, "hdrfilm", HDRFilm, "High dynamic range film (EXR output; a PNG preview beside it).");
-LP_REGISTER_BUILTIN(Film, "ldrfilm", HDRFilm, "Low dynamic range film (same buffers; PNG plus EXR output).");
+LP_REGISTER_BUILTIN(Film, "hdrfilm", HDRFilm, "Film: float32 RGB EXR output with a PNG preview beside it.\n"
+                    "- width (integer, 768), height (integer, 576): resolution\n"
+                    "- cropOffsetX, cropOffsetY, cropWidth, cropHeight (integer): render a window only\n"
+                    "- (rfilter child, gaussian): reconstruction filter\n"
+                    "- fileFormat, pixelFormat, componentFormat, banner, attachLog, highQualityEdges: accepted, ignored");
+LP_REGISTER_BUILTIN(Film, "ldrfilm", HDRFilm, "Same as hdrfilm (lightpath writes EXR and PNG for both).\n"
+                    "- width, height, crop window, rfilter: as hdrfilm\n"
+                    "- tonemapMethod, gamma, exposure, key, burn, banner: accepted, ignored");
 
 }  // namespace lp

@@ -50,8 +50,8 @@ class GaussianFilter final : public ReconstructionFilter {
 
 }  // namespace
 
-LP_REGISTER_BUILTIN(RFilter, "box", BoxFilter, "Box filter (Mitsuba default radius 0.5).");
-LP_REGISTER_BUILTIN(RFilter, "tent", TentFilter, "Tent filter (radius 1).");
-LP_REGISTER_BUILTIN(RFilter, "gaussian", GaussianFilter, "Truncated Gaussian filter (stddev 0.5, cut at 4 stddev).");
+LP_REGISTER_BUILTIN(RFilter, "box", BoxFilter, "Box filter.\n- radius (float, 0.5): half-width in pixels");
+LP_REGISTER_BUILTIN(RFilter, "tent", TentFilter, "Tent (triangle) filter.\n- radius (float, 1): half-width in pixels");
+LP_REGISTER_BUILTIN(RFilter, "gaussian", GaussianFilter, "Gaussian filter, cut at 4 stddev and shifted to reach zero there (the default filter).\n- stddev (float, 0.5): standard deviation in pixels");
 
 }  // namespace lp

@@ -39,6 +39,8 @@ class IndependentSampler final : public Sampler {
 }  // namespace
 
 LP_REGISTER_BUILTIN(Sampler, "independent", IndependentSampler,
-                    "Independent uniform random numbers (PCG32), keyed by pixel, sample index and seed.");
+                    "Independent uniform random numbers (PCG32), keyed by pixel, sample index and seed.\n"
+                    "- sampleCount (integer, 4): samples per pixel\n"
+                    "- seed (integer, 0): base seed; --seed overrides it");
 
 }  // namespace lp

@@ -92,7 +92,10 @@ class SobolSampler final : public Sampler {
 
 }  // namespace
 
-LP_REGISTER_BUILTIN(Sampler, "sobol", SobolSampler, "Owen-scrambled padded (0,2)-sequence (low discrepancy).");
+LP_REGISTER_BUILTIN(Sampler, "sobol", SobolSampler, "Owen-scrambled padded (0,2)-sequence (low discrepancy; Burley 2020).\n"
+                    "- sampleCount (integer, 4): samples per pixel\n"
+                    "- scramble (integer): accepted; scrambling is always on, keyed by the seed\n"
+                    "- seed (integer, 0): base seed; --seed overrides it");
 LP_REGISTER_BUILTIN(Sampler, "ldsampler", SobolSampler, "Alias of sobol (Mitsuba's ldsampler is also a padded (0,2)-sequence).");
 
 }  // namespace lp

@@ -162,6 +162,11 @@ class PerspectiveCamera final : public Sensor {
 
 }  // namespace
 
-LP_REGISTER_BUILTIN(Sensor, "perspective", PerspectiveCamera, "Pinhole perspective camera (Mitsuba conventions).");
+LP_REGISTER_BUILTIN(Sensor, "perspective", PerspectiveCamera, "Pinhole perspective camera (Mitsuba conventions: looks along +z, +x left).\n"
+                    "- fov (float): field of view in degrees along fovAxis; or focalLength (string, 50mm, 35 mm equivalent on the diagonal)\n"
+                    "- fovAxis (string, x): x, y, diagonal, smaller, larger\n"
+                    "- nearClip (float, 0.01), farClip (float, 10000)\n"
+                    "- toWorld (transform): camera to world\n"
+                    "- (film child, hdrfilm), (sampler child, independent)");
 
 }  // namespace lp

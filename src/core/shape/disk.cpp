@@ -87,6 +87,6 @@ class DiskShape final : public Shape {
 
 }  // namespace
 
-LP_REGISTER_BUILTIN(Shape, "disk", DiskShape, "Analytic unit disk in the xy plane.");
+LP_REGISTER_BUILTIN(Shape, "disk", DiskShape, "Analytic unit disk in the xy plane, normal +z.\n- toWorld (transform, identity)\n- flipNormals (boolean, false)\n- (bsdf child, diffuse 0.5), (emitter child)");
 
 }  // namespace lp

@@ -56,7 +56,7 @@ class CubeShape final : public MeshShape {
 
 }  // namespace
 
-LP_REGISTER_BUILTIN(Shape, "rectangle", RectangleShape, "The square [-1,1]^2 in the xy plane, normal +z.");
-LP_REGISTER_BUILTIN(Shape, "cube", CubeShape, "The cube [-1,1]^3.");
+LP_REGISTER_BUILTIN(Shape, "rectangle", RectangleShape, "The square [-1,1]^2 in the xy plane, normal +z.\n- toWorld (transform, identity)\n- flipNormals (boolean, false)\n- (bsdf child, diffuse 0.5), (emitter child)");
+LP_REGISTER_BUILTIN(Shape, "cube", CubeShape, "The cube [-1,1]^3 with outward normals.\n- toWorld (transform, identity)\n- flipNormals (boolean, false)\n- (bsdf child, diffuse 0.5), (emitter child)");
 
 }  // namespace lp

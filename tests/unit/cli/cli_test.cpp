@@ -199,3 +199,22 @@ TEST_F(CommandLine, InterruptWritesThePartialImage) {
 }
 
 }  // namespace
+
+namespace {
+
+// docs/plugins.md is generated; this keeps it in step with the plugins' descriptions.
+TEST(PluginDocs, DocsMatchTheGeneratedReference) {
+  const std::string cmd = lptest::lightpathExe() + " --plugin-docs";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string generated;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) generated.append(buf, n);
+  ASSERT_EQ(pclose(p), 0);
+  std::ifstream f(lptest::sourceDir() + "/docs/plugins.md");
+  const std::string stored((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(generated.find("### `path`"), std::string::npos);
+  EXPECT_EQ(stored, generated) << "docs/plugins.md is out of date: run build/lightpath --plugin-docs > docs/plugins.md";
+}
+
+}  // namespace
