@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <sstream>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -215,6 +216,34 @@ TEST(PluginDocs, DocsMatchTheGeneratedReference) {
   const std::string stored((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   EXPECT_NE(generated.find("### `path`"), std::string::npos);
   EXPECT_EQ(stored, generated) << "docs/plugins.md is out of date: run build/lightpath --plugin-docs > docs/plugins.md";
+}
+
+}  // namespace
+
+namespace {
+
+// Every shared scene file loads completely (all plugins present, no error) or, while a
+// plugin is still missing, reports exactly the missing plugins and nothing else — never a crash.
+TEST(SharedScenes, EveryBenchAndSceneFileLoadsOrNamesWhatIsMissing) {
+  LP_REQUIRE_SHARED();
+  int files = 0;
+  for (const auto& dir : fs::directory_iterator(lptest::sharedDir() + "/scenes")) {
+    for (const char* name : {"bench.xml", "bench-arealight.xml", "scene.xml"}) {
+      const fs::path file = dir.path() / name;
+      if (!fs::exists(file)) continue;
+      ++files;
+      const CliRun r = lightpath("--check -q " + file.string());
+      EXPECT_FALSE(r.crashed) << file;
+      if (r.exitCode == 0) continue;
+      EXPECT_EQ(r.exitCode, 1) << file << ": " << r.output;
+      std::istringstream lines(r.output);
+      std::string line;
+      while (std::getline(lines, line))
+        EXPECT_TRUE(line.find("unknown") != std::string::npos || line.find("plugin(s) missing") != std::string::npos)
+            << file << ": " << line;
+    }
+  }
+  EXPECT_EQ(files, 13);
 }
 
 }  // namespace
