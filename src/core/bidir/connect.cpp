@@ -1,0 +1,163 @@
+#include "core/bidir/connect.h"
+#include "core/accel/ray_offset.h"
+#include "core/bidir/densities.h"
+#include "core/bsdf/bsdf.h"
+#include "core/emitter/emitter.h"
+#include "core/scene/scene.h"
+
+namespace lp {
+namespace bidir {
+
+void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t,
+                  const PathVertex* yLast, const PathVertex* zLast, const Emitter* hitEmitter, MisPath& mis) {
+  const int n = s + t;
+  MisVertex* x = mis.vertices;
+  mis.n = n;
+  auto Y = [&](int i) -> const PathVertex& { return (i == s - 1 && yLast) ? *yLast : y[i]; };
+  auto Z = [&](int j) -> const PathVertex& { return (j == t - 1 && zLast) ? *zLast : z[j]; };
+  for (int i = 0; i < s; ++i) x[i] = MisVertex{Y(i).pdfFwd, Y(i).pdfRev, Y(i).delta};
+  for (int j = 0; j < t; ++j) x[n - 1 - j] = MisVertex{Z(j).pdfRev, Z(j).pdfFwd, Z(j).delta};
+
+  if (s == 0) {
+    // z_{t-1} starts the path as the emitter-side walk would have started it.
+    const PathVertex& C = Z(t - 1);
+    const PathVertex& Cp = Z(t - 2);
+    x[0].pdfLight = pdfEmitterOrigin(scene, *hitEmitter, C, Cp);
+    x[0].delta = false;
+    x[1].pdfLight = pdfEmission(*hitEmitter, C, Cp);
+  } else {
+    // The connection y_{s-1} -- z_{t-1}: both ends scatter through their smooth lobes, and
+    // the densities across the connection follow from the actual neighbours.
+    const PathVertex& L = Y(s - 1);
+    const PathVertex* Lp = s >= 2 ? &Y(s - 2) : nullptr;
+    const PathVertex& C = Z(t - 1);
+    const PathVertex* Cp = t >= 2 ? &Z(t - 2) : nullptr;
+    x[s].pdfLight = pdfNext(scene, Lp, L, C, TransportMode::Importance);
+    x[s - 1].pdfSensor = pdfNext(scene, Cp, C, L, TransportMode::Radiance);
+    x[s - 1].delta = x[s].delta = false;
+    if (Cp) x[s + 1].pdfLight = pdfNext(scene, &L, C, *Cp, TransportMode::Importance);
+    if (Lp) x[s - 2].pdfSensor = pdfNext(scene, &C, L, *Lp, TransportMode::Radiance);
+    if (s == 1 && L.emitter) x[0].pdfLight = pdfEmitterOrigin(scene, *L.emitter, L, C);
+  }
+  // Ends that the other walk can never hit: delta emitters and pinhole sensors.
+  const PathVertex& first = s > 0 ? Y(0) : Z(t - 1);
+  if (first.kind == VertexKind::Emitter && first.emitter && first.emitter->isDelta()) x[0].pdfSensor = 0.0;
+  if (scene.sensor().isDeltaPosition()) x[n - 1].pdfLight = 0.0;
+}
+
+Spectrum connectEmitterHit(const Scene& scene, const PathVertex* z, int t, const Emitter& emitter, MisPath& mis) {
+  mis.n = 0;
+  if (t < 2) return Spectrum(0.f);
+  const PathVertex& C = z[t - 1];
+  Spectrum Le(0.f);
+  if (C.kind == VertexKind::Environment) Le = emitter.evalEnvironment(C.toSky);
+  else if (C.kind == VertexKind::Surface) Le = emitter.eval(C.si, directionBetween(C, z[t - 2]));
+  if (isBlack(Le)) return Spectrum(0.f);
+  buildMisPath(scene, nullptr, 0, z, t, nullptr, nullptr, &emitter, mis);
+  return C.beta * Le;
+}
+
+namespace {
+bool canScatterSmoothly(const PathVertex& v) {
+  return v.kind == VertexKind::Surface && v.bsdf && v.bsdf->hasSmoothLobe();
+}
+}  // namespace
+
+Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& sampler, MisPath& mis) {
+  mis.n = 0;
+  const float uLight = sampler.next1D();
+  const Point2 uPos = sampler.next2D();
+  const PathVertex& C = z[t - 1];
+  if (t < 2 || !canScatterSmoothly(C)) return Spectrum(0.f);
+  float pmf = 0.f;
+  const Emitter* e = scene.sampleEmitter(uLight, pmf);
+  if (!e || !(pmf > 0.f)) return Spectrum(0.f);
+  EmitterDirectSample ds;
+  const Spectrum Li = e->sampleDirect(C.p(), uPos, ds);  // Le / pdf (solid angle)
+  if (isBlack(Li)) return Spectrum(0.f);
+  const Vec3 wo = C.si.toLocal(ds.d);
+  const Spectrum f = C.bsdf->eval(C.si, C.si.wi, wo, TransportMode::Radiance);
+  if (isBlack(f)) return Spectrum(0.f);
+  const Ray shadow = std::isinf(ds.dist) ? spawnRay(C.si, ds.d) : spawnRayTo(C.si, ds.p, ds.n);
+  if (scene.occluded(shadow)) return Spectrum(0.f);
+
+  PathVertex y0;
+  y0.kind = VertexKind::Emitter;
+  y0.emitter = e;
+  y0.si.p = ds.p;
+  if (e->isInfinite()) {
+    y0.toSky = ds.d;
+    y0.si.ng = Normal3(0.f);
+  } else {
+    y0.si.ng = ds.n;
+  }
+  buildMisPath(scene, &y0, 1, z, t, nullptr, nullptr, nullptr, mis);
+  return C.beta * f * std::abs(Frame::cosTheta(wo)) * Li / pmf;
+}
+
+Spectrum connectSensor(const Scene& scene, const PathVertex* y, int s, Sampler& sampler, Point2& raster,
+                       MisPath& mis) {
+  mis.n = 0;
+  const Point2 uLens = sampler.next2D();
+  if (s < 1) return Spectrum(0.f);
+  const PathVertex& L = y[s - 1];
+  const bool onEmitter = L.kind == VertexKind::Emitter;
+  if (onEmitter ? !(L.emitter && L.emitter->isOnSurface()) : !canScatterSmoothly(L)) return Spectrum(0.f);
+  SensorDirectSample sds;
+  const Spectrum We = scene.sensor().sampleDirect(L.p(), uLens, sds);  // We cos / d^2 for a pinhole
+  if (isBlack(We)) return Spectrum(0.f);
+  Spectrum f;
+  if (onEmitter) {
+    f = L.emitter->eval(L.si, sds.d) * absDot(L.ng(), sds.d);
+  } else {
+    const Vec3 wo = L.si.toLocal(sds.d);
+    f = L.bsdf->eval(L.si, L.si.wi, wo, TransportMode::Importance) * std::abs(Frame::cosTheta(wo));
+  }
+  if (isBlack(f)) return Spectrum(0.f);
+  if (scene.occluded(spawnRayBetween(L.p(), L.ng(), sds.p, Normal3(0.f)))) return Spectrum(0.f);
+
+  PathVertex z0;
+  z0.kind = VertexKind::Sensor;
+  z0.si.p = sds.p;
+  z0.si.ng = Normal3(0.f);
+  z0.pdfFwd = 1.0;  // position density of the pinhole
+  buildMisPath(scene, y, s, &z0, 1, nullptr, nullptr, nullptr, mis);
+  raster = sds.raster;
+  return L.beta * f * We;
+}
+
+Spectrum connectVertices(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t, MisPath& mis) {
+  mis.n = 0;
+  if (s < 1 || t < 2) return Spectrum(0.f);
+  const PathVertex& L = y[s - 1];
+  const PathVertex& C = z[t - 1];
+  const bool onEmitter = L.kind == VertexKind::Emitter;
+  if (!canScatterSmoothly(C)) return Spectrum(0.f);
+  if (onEmitter ? !(L.emitter && L.emitter->isOnSurface()) : !canScatterSmoothly(L)) return Spectrum(0.f);
+  const Vec3 d = C.p() - L.p();
+  const float dist2 = glm::dot(d, d);
+  if (!(dist2 > 0.f)) return Spectrum(0.f);
+  const Vec3 dir = d / std::sqrt(dist2);
+  Spectrum fL;
+  float cosL;
+  if (onEmitter) {
+    fL = L.emitter->eval(L.si, dir);
+    cosL = absDot(L.ng(), dir);
+  } else {
+    const Vec3 wo = L.si.toLocal(dir);
+    fL = L.bsdf->eval(L.si, L.si.wi, wo, TransportMode::Importance);
+    cosL = std::abs(Frame::cosTheta(wo));
+  }
+  if (isBlack(fL)) return Spectrum(0.f);
+  const Vec3 woC = C.si.toLocal(-dir);
+  const Spectrum fC = C.bsdf->eval(C.si, C.si.wi, woC, TransportMode::Radiance);
+  if (isBlack(fC)) return Spectrum(0.f);
+  const Spectrum value = L.beta * fL * fC * C.beta * (cosL * std::abs(Frame::cosTheta(woC)) / dist2);
+  if (isBlack(value)) return Spectrum(0.f);
+  if (scene.occluded(spawnRayBetween(L.p(), L.ng(), C.p(), C.ng()))) return Spectrum(0.f);
+  buildMisPath(scene, y, s, z, t, nullptr, nullptr, nullptr, mis);
+  return value;
+}
+
+}  // namespace bidir
+}  // namespace lp

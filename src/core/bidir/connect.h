@@ -1,0 +1,46 @@
+// The strategies (s, t) of bidirectional path tracing (Veach's thesis, ch. 10): s vertices
+// y_0 .. y_{s-1} of the emitter subpath joined to t vertices z_0 .. z_{t-1} of the sensor
+// subpath. Each function returns the unweighted contribution f(x) / p_{s,t}(x) (visibility
+// included) and fills the MIS view of the full path (mis.h), so that any heuristic and any
+// per-strategy sample counts can weigh it. Strategies that cannot produce a path (delta ends,
+// black BSDF values) return black before any ray is traced.
+#pragma once
+#include "core/bidir/mis.h"
+#include "core/bidir/vertex.h"
+#include "core/sampler/sampler.h"
+
+namespace lp {
+
+class Scene;
+
+namespace bidir {
+
+// Room for the MIS view of one full path.
+struct MisPath {
+  MisVertex* vertices = nullptr;  // capacity: at least s + t
+  int n = 0;
+};
+
+// s = 0: z_{t-1} lies on an area emitter (emitter = its emitter) or is an Environment vertex
+// (emitter = one of the emitters at infinity). t >= 2.
+Spectrum connectEmitterHit(const Scene& scene, const PathVertex* z, int t, const Emitter& emitter, MisPath& mis);
+
+// s = 1 by next-event estimation: samples an emitter and a point on it for z_{t-1} (t >= 2).
+Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& sampler, MisPath& mis);
+
+// t = 1: y_{s-1} connected to the sensor (s >= 1). `raster` receives the film position.
+Spectrum connectSensor(const Scene& scene, const PathVertex* y, int s, Sampler& sampler, Point2& raster,
+                       MisPath& mis);
+
+// s >= 1, t >= 2 through the two subpaths' own end vertices (for s = 1: y_0 on a surface emitter).
+Spectrum connectVertices(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t, MisPath& mis);
+
+// Fills `mis` for the path y_0 .. y_{s-1} z_{t-1} .. z_0, with yLast / zLast replacing y_{s-1}
+// / z_{t-1} when they are not null (vertices made by the connection itself), and the
+// densities at the two connection ends and their neighbours recomputed for this path.
+// For s = 0, `hitEmitter` is the emitter that z_{t-1} stands for.
+void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t,
+                  const PathVertex* yLast, const PathVertex* zLast, const Emitter* hitEmitter, MisPath& mis);
+
+}  // namespace bidir
+}  // namespace lp

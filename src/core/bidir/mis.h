@@ -1,0 +1,48 @@
+// Multiple importance sampling weights over all strategies (s, t) of one bidirectional path,
+// by the ratio sweep of Veach and Guibas ("Optimally Combining Sampling Techniques for Monte
+// Carlo Rendering", SIGGRAPH 1995; Veach's thesis, sec. 10.2): with p_s the density of the
+// full path under the strategy that takes s vertices from the emitter side,
+//   p_{s+1} / p_s = pLight(x_s) / pSensor(x_s),
+// so every p_i / p_s follows from one pass in each direction, in O(n), without ever forming
+// the (tiny) absolute path densities. The sweep runs in double precision.
+//
+// Per-strategy sample counts implement the generalised (and the correlated) balance heuristic
+// of Popov et al., "Probabilistic Connections for Bidirectional Path Tracing" (EGSR 2015), as
+// written in the PCBPT thesis, eq. 3.7 and 3.8: w_s = c_s p_s / sum_i c_i p_i, where c_i = N_i
+// for uncorrelated strategies and 1 for correlated ones. BDPT passes c_i = 1 everywhere.
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace lp {
+namespace bidir {
+
+enum class MisHeuristic : uint8_t { Balance, Power };
+
+// Parses "balance" / "power"; returns false for anything else.
+bool parseMisHeuristic(const std::string& name, MisHeuristic& out);
+const char* misHeuristicName(MisHeuristic h);
+
+// One vertex x_i of the full path x_0 (on the emitter) ... x_{n-1} (on the sensor), as the MIS
+// weights see it: the area-measure densities with which the emitter-side walk (pdfLight) and
+// the sensor-side walk (pdfSensor) would have generated it. pdfSensor(x_0) = 0 marks an
+// emitter that the sensor walk cannot hit (delta position or direction); pdfLight(x_{n-1}) = 0
+// a sensor that light paths cannot hit (pinhole). `delta` marks a vertex scattered by a delta
+// lobe: no strategy may connect at it (Veach's thesis, sec. 10.3.5).
+struct MisVertex {
+  double pdfLight = 0.0;
+  double pdfSensor = 0.0;
+  bool delta = false;
+};
+
+// Whether the strategy with s emitter-side vertices can produce the path at all.
+bool strategyFeasible(const MisVertex* path, int n, int s);
+
+// The weight of strategy s (0 <= s <= n) for the path of n vertices. `counts` holds n + 1 sample
+// counts indexed by s (nullptr: all one). Infeasible strategies weigh 0 and contribute nothing
+// to the denominator. The weights of all strategies of a path sum to one.
+double misWeight(const MisVertex* path, int n, int s, const double* counts = nullptr,
+                 MisHeuristic heuristic = MisHeuristic::Balance);
+
+}  // namespace bidir
+}  // namespace lp

@@ -1,0 +1,41 @@
+#include "options.h"
+#include "core/bidir/path_storage.h"
+#include <algorithm>
+
+namespace lp {
+
+int BdptOptions::sensorVertices() const {
+  return maxDepth < 0 ? bidir::MaxSubpathVertices : std::min(maxDepth + 1, bidir::MaxSubpathVertices);
+}
+int BdptOptions::emitterVertices() const {
+  return maxDepth < 0 ? bidir::MaxSubpathVertices - 1 : std::min(maxDepth, bidir::MaxSubpathVertices - 1);
+}
+
+BdptOptions readBdptOptions(const Properties& props) {
+  BdptOptions o;
+  o.maxDepth = int(props.getInt("maxDepth", -1));
+  o.rrDepth = int(props.getInt("rrDepth", 5));
+  o.lightImage = props.getBool("lightImage", true);
+  o.sampleDirect = props.getBool("sampleDirect", true);
+  o.strategies = props.getBool("strategies", false);
+  o.strategyMaxDepth = int(props.getInt("strategyMaxDepth", 5));
+  o.innerOnly = props.getBool("inner", false);
+  const std::string h = props.getString("misHeuristic", "balance");
+  if (!bidir::parseMisHeuristic(h, o.heuristic))
+    props.fail("misHeuristic", "must be \"balance\" or \"power\", not \"" + h + "\"");
+  if (o.maxDepth < -1 || o.maxDepth == 0) props.fail("maxDepth", "must be -1 (unbounded) or at least 1");
+  if (o.rrDepth <= 0) props.fail("rrDepth", "must be at least 1");
+  if (o.strategyMaxDepth < 1 || o.strategyMaxDepth > 12)
+    props.fail("strategyMaxDepth", "must lie between 1 and 12 (each length adds length + 1 image pairs)");
+  return o;
+}
+
+std::vector<std::pair<std::string, std::string>> BdptOptions::parameters() const {
+  auto b = [](bool v) { return std::string(v ? "true" : "false"); };
+  return {{"maxDepth", std::to_string(maxDepth)},     {"rrDepth", std::to_string(rrDepth)},
+          {"lightImage", b(lightImage)},              {"sampleDirect", b(sampleDirect)},
+          {"misHeuristic", bidir::misHeuristicName(heuristic)}, {"strategies", b(strategies)},
+          {"inner", b(innerOnly)}};
+}
+
+}  // namespace lp

@@ -1,0 +1,63 @@
+#include "strategy_images.h"
+#include <cmath>
+
+namespace lp {
+
+void StrategyImages::configure(const Vec2i& cropOffset, const Vec2i& cropSize, int maxLength) {
+  offset_ = cropOffset;
+  size_ = cropSize;
+  maxLength_ = maxLength;
+  buffers_.clear();
+}
+
+// Length k = s + t - 1 has the strategies s = 0 .. k (t = k + 1 - s >= 1); lengths are stored
+// one after the other: length k starts at sum_{j<k} (j + 1) = k (k + 1) / 2 - 1.
+int StrategyImages::strategyIndex(int s, int t) const {
+  const int k = s + t - 1;
+  if (k < 1 || k > maxLength_ || t < 1 || s < 0) return -1;
+  return k * (k + 1) / 2 - 1 + s;
+}
+int StrategyImages::strategyCount() const { return (maxLength_ + 1) * (maxLength_ + 2) / 2 - 1; }
+
+void StrategyImages::add(int s, int t, const Point2& raster, const Spectrum& weighted, const Spectrum& unweighted) const {
+  const int idx = strategyIndex(s, t);
+  if (idx < 0) return;
+  const int x = int(std::floor(raster.x)) - offset_.x, y = int(std::floor(raster.y)) - offset_.y;
+  if (x < 0 || y < 0 || x >= size_.x || y >= size_.y) return;
+  std::vector<double>& buf = buffers_.local();
+  const size_t pixels = size_t(size_.x) * size_.y;
+  if (buf.empty()) buf.assign(size_t(strategyCount()) * 2 * pixels * 3, 0.0);
+  const size_t base = ((size_t(idx) * 2) * pixels + size_t(y) * size_.x + x) * 3;
+  const size_t baseU = base + pixels * 3;
+  for (int c = 0; c < 3; ++c) {
+    buf[base + c] += weighted[c];
+    buf[baseU + c] += unweighted[c];
+  }
+}
+
+std::vector<std::pair<std::string, Image>> StrategyImages::images(uint32_t passes) const {
+  std::vector<std::pair<std::string, Image>> out;
+  if (!enabled()) return out;
+  const size_t pixels = size_t(size_.x) * size_.y;
+  const double scale = passes ? 1.0 / double(passes) : 0.0;
+  for (int k = 1; k <= maxLength_; ++k)
+    for (int s = 0; s <= k; ++s) {
+      const int t = k + 1 - s;
+      const size_t idx = size_t(strategyIndex(s, t));
+      for (int kind = 0; kind < 2; ++kind) {
+        std::vector<double> sum(pixels * 3, 0.0);
+        for (const std::vector<double>& buf : buffers_) {
+          if (buf.empty()) continue;
+          const double* src = buf.data() + (idx * 2 + size_t(kind)) * pixels * 3;
+          for (size_t i = 0; i < pixels * 3; ++i) sum[i] += src[i];
+        }
+        Image img(size_.x, size_.y, 3);
+        for (size_t i = 0; i < pixels * 3; ++i) img.pixels[i] = float(sum[i] * scale);
+        out.emplace_back("s" + std::to_string(s) + "-t" + std::to_string(t) + (kind == 0 ? "-weighted" : "-unweighted"),
+                         std::move(img));
+      }
+    }
+  return out;
+}
+
+}  // namespace lp
