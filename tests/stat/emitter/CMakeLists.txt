@@ -3,4 +3,5 @@
 lp_add_test(stat_emitter LABELS stat TIMEOUT 300 SOURCES
   ${CMAKE_SOURCE_DIR}/tests/stat/common/chi2.cpp
   test_spot_directional.cpp
-  test_environment.cpp)
+  test_environment.cpp
+  test_sunsky.cpp)

@@ -48,8 +48,9 @@ inline DirectionSampler directSampler(const lp::Emitter& e, const lp::Point3& re
   DirectionSampler s;
   s.sample = [&e, ref](const lp::Point2& u, float, lp::Vec3& dir, bool& isDelta) {
     lp::EmitterDirectSample ds;
-    const lp::Spectrum v = e.sampleDirect(ref, u, ds);
-    if (lp::isBlack(v) || !(ds.pdf > 0.f)) return false;
+    // A sample carrying zero radiance (a black texel next to a bright one) is still a sample.
+    e.sampleDirect(ref, u, ds);
+    if (!(ds.pdf > 0.f) || !(glm::length(ds.d) > 0.f)) return false;
     dir = ds.d;
     isDelta = ds.delta;
     return true;
@@ -73,8 +74,8 @@ inline DirectionSampler raySampler(const lp::Emitter& e, uint64_t seed) {
   s.sample = [&e, rng](const lp::Point2& u, float, lp::Vec3& dir, bool& isDelta) {
     lp::EmitterRaySample rs;
     const lp::Point2 uPos(rng->nextFloat(), rng->nextFloat());
-    const lp::Spectrum w = e.sampleRay(uPos, u, rs);
-    if (lp::isBlack(w) || !(rs.pdfDir > 0.f)) return false;
+    e.sampleRay(uPos, u, rs);
+    if (!(rs.pdfDir > 0.f) || !(glm::length(rs.ray.d) > 0.f)) return false;
     dir = rs.ray.d;
     isDelta = false;
     return true;
