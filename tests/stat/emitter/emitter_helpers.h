@@ -34,13 +34,22 @@ inline std::shared_ptr<lp::Emitter> makeEmitter(const std::string& name, const l
   return emitter;
 }
 
+// A fresh folder per test process, removed again when the process exits.
 inline std::string scratchDir() {
-  static const std::string dir = [] {
-    const auto p = std::filesystem::temp_directory_path() / ("lp_emitter_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(p);
-    return p.string();
-  }();
-  return dir;
+  struct Folder {
+    std::string path;
+    Folder() {
+      const auto p = std::filesystem::temp_directory_path() / ("lp_emitter_test_" + std::to_string(::getpid()));
+      std::filesystem::create_directories(p);
+      path = p.string();
+    }
+    ~Folder() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Folder folder;
+  return folder.path;
 }
 
 // sampleDirect() directions seen from `ref` against pdfDirect().
