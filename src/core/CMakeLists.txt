@@ -1,7 +1,5 @@
 # The renderer core: one shared library. Sources are listed by folder so each module stays visible.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(lightpath-core SHARED ${CORE_SOURCES})
 target_include_directories(lightpath-core PUBLIC
   ${CMAKE_SOURCE_DIR}/src ${GLM_INCLUDE_DIR} ${NANOFLANN_INCLUDE_DIR})

@@ -71,13 +71,3 @@ LP_REGISTER_BUILTIN(Emitter, "envmap", EnvMapEmitter,
                     "- cache: accepted and ignored");
 
 }  // namespace lp
-
-// src/core/CMakeLists.txt globs src/core/*/*.cpp, one level short of the sunsky/ folder. Until
-// that glob recurses, the folder's sources are compiled as part of this file (one translation
-// unit each would be the normal arrangement; nothing here depends on being in one unit).
-// When the glob does recurse, delete these lines and sunsky/sources.inc in the same commit, or
-// every sunsky function is defined twice.
-#include "core/emitter/sunsky/infinite_support.cpp"
-#include "core/emitter/sunsky/latlong_emitter.cpp"
-#include "core/emitter/sunsky/latlong_map.cpp"
-#include "core/emitter/sunsky/sources.inc"
