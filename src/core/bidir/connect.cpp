@@ -92,6 +92,7 @@ Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& 
     y0.si.ng = ds.n;
   }
   buildMisPath(scene, &y0, 1, z, t, nullptr, nullptr, nullptr, mis);
+  if (mis.madeVertex) *mis.madeVertex = y0;
   return C.beta * f * std::abs(Frame::cosTheta(wo)) * Li / pmf;
 }
 
@@ -122,6 +123,7 @@ Spectrum connectSensor(const Scene& scene, const PathVertex* y, int s, Sampler& 
   z0.si.ng = Normal3(0.f);
   z0.pdfFwd = 1.0;  // position density of the pinhole
   buildMisPath(scene, y, s, &z0, 1, nullptr, nullptr, nullptr, mis);
+  if (mis.madeVertex) *mis.madeVertex = z0;
   raster = sds.raster;
   return L.beta * f * We;
 }

@@ -19,6 +19,9 @@ namespace bidir {
 struct MisPath {
   MisVertex* vertices = nullptr;  // capacity: at least s + t
   int n = 0;
+  // When set, receives the vertex the connection made itself (y_0 of next-event estimation,
+  // z_0 of a sensor connection), so that tests and tools can rebuild the full path.
+  PathVertex* madeVertex = nullptr;
 };
 
 // s = 0: z_{t-1} lies on an area emitter (emitter = its emitter) or is an Environment vertex

@@ -38,6 +38,7 @@ double misWeight(const MisVertex* x, int n, int s, const double* counts, MisHeur
   if (!strategyFeasible(x, n, s)) return 0.0;
   auto count = [&](int i) { return counts ? counts[i] : 1.0; };
   const double own = term(count(s), h);
+  if (!(own > 0.0)) return 0.0;  // a strategy that takes no samples
   double sum = own;
   // Towards more emitter-side vertices: p_i = p_{i-1} * pLight(x_{i-1}) / pSensor(x_{i-1}).
   double ratio = 1.0;

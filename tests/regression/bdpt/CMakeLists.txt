@@ -1,0 +1,2 @@
+lp_add_test(bdpt_integrator_test LABELS regression SOURCES integrator_test.cpp render_helpers.cpp)
+lp_add_test(bdpt_reference_test LABELS regression slow TIMEOUT 3600 SOURCES reference_test.cpp render_helpers.cpp)

@@ -1,0 +1,162 @@
+// bdpt as a whole: the analytic furnace with every option, the per-strategy debug images
+// adding up to the image, the inner-path mode, determinism across thread counts, and
+// statistical agreement with `path` on the project's Cornell box.
+#include "common/paths.h"
+#include "core/image/compare.h"
+#include "render_helpers.h"
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+using namespace lp;
+
+namespace {
+
+std::string furnace() { return lptest::sourceDir() + "/scenes/furnace/scene.xml"; }
+
+std::shared_ptr<Scene> load(const std::string& path, const Defines& d, const std::string& params) {
+  std::string why;
+  auto scene = bdpttest::loadScene(path, d, params, why);
+  if (!scene) ADD_FAILURE() << why;
+  return scene;
+}
+
+// Sum of the images named s<s>-t<t>-weighted (only s >= 2 and t >= 2 with innerOnly).
+Image sumStrategies(const std::vector<std::pair<std::string, Image>>& images, bool innerOnly) {
+  Image sum;
+  for (const auto& [name, img] : images) {
+    if (name.find("-weighted") == std::string::npos) continue;
+    int s = 0, t = 0;
+    if (std::sscanf(name.c_str(), "s%d-t%d", &s, &t) != 2) {
+      ADD_FAILURE() << "unexpected image name " << name;
+      continue;
+    }
+    if (innerOnly && (s < 2 || t < 2)) continue;
+    if (sum.pixels.empty()) sum = Image(img.width, img.height, 3);
+    for (size_t i = 0; i < img.pixels.size(); ++i) sum.pixels[i] += img.pixels[i];
+  }
+  return sum;
+}
+
+}  // namespace
+
+// A closed box whose walls emit Le = 1 and reflect albedo 0.5: every pixel is Le / (1 - albedo) = 2.
+TEST(BdptIntegrator, FurnaceGivesItsExactValueWithEveryOption) {
+  const std::vector<std::string> variants = {
+      "",
+      R"(<string name="misHeuristic" value="power"/>)",
+      R"(<boolean name="sampleDirect" value="false"/>)",
+      R"(<boolean name="lightImage" value="false"/>)",
+      R"(<integer name="rrDepth" value="1"/>)",
+  };
+  for (const std::string& params : variants) {
+    auto scene = load(furnace(), {{"integrator", "bdpt"}, {"width", "24"}, {"height", "24"}}, params);
+    ASSERT_TRUE(scene);
+    const Image img = bdpttest::render(*scene, 32, 1);
+    double mean = 0, err = 0;
+    bdpttest::meanAndError(img, 1, mean, err);
+    // Five standard errors: a 1-in-a-million miss for an unbiased estimator.
+    EXPECT_NEAR(mean, 2.0, 5.0 * err) << "bdpt " << params << ": mean " << mean << " +- " << err;
+    EXPECT_LT(err, 0.01) << params;  // so that the check above has teeth (a 1% bias fails it)
+  }
+}
+
+TEST(BdptIntegrator, FurnaceWithMaxDepthMatchesTheTruncatedSeries) {
+  // maxDepth = 3: emission seen directly plus two bounces, Le (1 + a + a^2) = 1.75.
+  auto scene = load(furnace(), {{"integrator", "bdpt"}, {"width", "24"}, {"height", "24"}, {"maxDepth", "3"}}, "");
+  ASSERT_TRUE(scene);
+  const Image img = bdpttest::render(*scene, 32, 3);
+  double mean = 0, err = 0;
+  bdpttest::meanAndError(img, 0, mean, err);
+  EXPECT_NEAR(mean, 1.75, 5.0 * err) << mean << " +- " << err;
+  EXPECT_LT(err, 0.01);
+}
+
+TEST(BdptIntegrator, StrategyImagesAddUpToTheImage) {
+  for (const bool inner : {false, true}) {
+    const std::string params = std::string(R"(<boolean name="strategies" value="true"/>)") +
+                               (inner ? R"(<boolean name="inner" value="true"/>)" : "");
+    auto scene = load(furnace(), {{"integrator", "bdpt"}, {"width", "16"}, {"height", "12"}, {"maxDepth", "4"}}, params);
+    ASSERT_TRUE(scene);
+    const Image img = bdpttest::render(*scene, 8, 5);
+    const auto images = scene->integrator().extraImages(8);
+    ASSERT_EQ(images.size(), size_t(2 * (2 + 3 + 4 + 5))) << "lengths 1..4 have 2, 3, 4, 5 strategies";
+    const Image sum = sumStrategies(images, false);
+    ASSERT_EQ(sum.pixels.size(), img.pixels.size());
+    double total = 0.0;
+    for (size_t i = 0; i < img.pixels.size(); ++i) {
+      // Both sides are double sums rounded to float once.
+      EXPECT_NEAR(sum.pixels[i], img.pixels[i], 1e-5 * std::abs(img.pixels[i]) + 1e-6) << "value " << i;
+      total += img.pixels[i];
+    }
+    EXPECT_GT(total / double(img.pixels.size()), inner ? 0.05 : 1.0);
+    if (!inner) {
+      // The unweighted images estimate the same quantity per strategy: for s = 1, t = 2 (direct
+      // light from the glowing walls, one bounce of albedo 0.5) that is 0.5.
+      for (const auto& [name, u] : images)
+        if (name == "s1-t2-unweighted") {
+          double m = 0;
+          for (float v : u.pixels) m += v;
+          EXPECT_NEAR(m / double(u.pixels.size()), 0.5, 0.05) << name;
+        }
+    }
+  }
+}
+
+TEST(BdptIntegrator, InnerModeKeepsExactlyTheInnerStrategies) {
+  const Defines d = {{"integrator", "bdpt"}, {"width", "16"}, {"height", "12"}, {"maxDepth", "4"}};
+  auto full = load(furnace(), d, R"(<boolean name="strategies" value="true"/>)");
+  auto inner = load(furnace(), d, R"(<boolean name="inner" value="true"/>)");
+  ASSERT_TRUE(full && inner);
+  bdpttest::render(*full, 8, 9);
+  const Image innerImg = bdpttest::render(*inner, 8, 9);
+  const Image expected = sumStrategies(full->integrator().extraImages(8), true);
+  ASSERT_EQ(expected.pixels.size(), innerImg.pixels.size());
+  for (size_t i = 0; i < innerImg.pixels.size(); ++i)
+    EXPECT_NEAR(innerImg.pixels[i], expected.pixels[i], 1e-5 * std::abs(expected.pixels[i]) + 1e-6) << i;
+}
+
+TEST(BdptIntegrator, SameImageForOneAndTwoThreads) {
+  auto scene = load(lptest::sourceDir() + "/scenes/cornell-box/scene.xml",
+                    {{"integrator", "bdpt"}, {"width", "48"}, {"height", "40"}, {"maxDepth", "6"}}, "");
+  ASSERT_TRUE(scene);
+  Image one, two;
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+    one = bdpttest::render(*scene, 4, 11);
+  }
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+    two = bdpttest::render(*scene, 4, 11);
+  }
+  ASSERT_EQ(one.pixels.size(), two.pixels.size());
+  size_t differing = 0;
+  for (size_t i = 0; i < one.pixels.size(); ++i) differing += one.pixels[i] != two.pixels[i];
+  EXPECT_EQ(differing, 0u);
+  double sum = 0;
+  for (float v : one.pixels) sum += v;
+  EXPECT_GT(sum, 0.0);
+}
+
+// bdpt against path on the project's own Cornell box, judged by the bias test with two path
+// renders standing in for the reference and its halves.
+TEST(BdptIntegrator, AgreesWithPathOnTheCornellBox) {
+  const std::string file = lptest::sourceDir() + "/scenes/cornell-box/scene.xml";
+  // path is far noisier here than bdpt (its variance is the "reference" noise of the test), so
+  // it gets many more samples.
+  const Defines base = {{"width", "48"}, {"height", "48"}, {"maxDepth", "8"}};
+  Defines dp = base, db = base;
+  dp["integrator"] = "path";
+  db["integrator"] = "bdpt";
+  auto path = load(file, dp, "");
+  auto bdpt = load(file, db, "");
+  ASSERT_TRUE(path && bdpt);
+  const Image p1 = bdpttest::render(*path, 512, 101), p2 = bdpttest::render(*path, 512, 102);
+  const Image b1 = bdpttest::render(*bdpt, 64, 1), b2 = bdpttest::render(*bdpt, 64, 2);
+  const Image pAvg = scaledAverage(p1, p2);
+  BiasTestInputs in{{b1, "bdpt seed 1"}, {b2, "bdpt seed 2"}, {pAvg, "path (avg)"}, {p1, "path seed 101"}, {p2, "path seed 102"}};
+  const BiasTestResult r = runBiasTest(in);
+  EXPECT_TRUE(r.pass) << r.report;
+  BiasTestOptions scaled;
+  scaled.scale = 1.02;
+  EXPECT_FALSE(runBiasTest(in, scaled).pass) << "the test must see a 2% bias";
+}

@@ -1,0 +1,58 @@
+#include "render_helpers.h"
+#include "core/error.h"
+#include "core/render/renderer.h"
+#include "core/scene/builder.h"
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace bdpttest {
+
+std::shared_ptr<lp::Scene> loadScene(const std::string& path, const lp::Defines& defines,
+                                     const std::string& integratorXml, std::string& why) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  if (!integratorXml.empty()) {
+    const size_t open = xml.find("<integrator");
+    const size_t close = open == std::string::npos ? open : xml.find('>', open);
+    if (close == std::string::npos) throw lp::LoadError(path + ": no <integrator> element to add parameters to");
+    if (xml[close - 1] == '/') {  // <integrator type="..."/>
+      xml.replace(close - 1, 2, ">" + integratorXml + "</integrator>");
+    } else {
+      xml.insert(close + 1, integratorXml);
+    }
+  }
+  lp::XmlNodePtr root = lp::parseSceneString(xml, path, defines);
+  const auto missing = lp::missingPlugins(*root);
+  if (!missing.empty()) {
+    why = missing.front().describe() + " (" + std::to_string(missing.size()) + " plugin(s) missing)";
+    return nullptr;
+  }
+  return lp::buildScene(root);
+}
+
+lp::Image render(lp::Scene& scene, uint32_t spp, uint64_t seed) {
+  scene.sensor().sampler().setSeed(seed);
+  lp::RenderOptions options;
+  options.spp = spp;
+  options.sppGiven = true;
+  options.progress = false;
+  return lp::render(scene, options).image;
+}
+
+void meanAndError(const lp::Image& img, int c, double& mean, double& stderrOfMean) {
+  const size_t n = size_t(img.width) * img.height;
+  double sum = 0.0, sum2 = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const double v = img.pixels[i * img.channels + c];
+    sum += v;
+    sum2 += v * v;
+  }
+  mean = sum / double(n);
+  const double var = std::max(0.0, sum2 / double(n) - mean * mean);
+  stderrOfMean = std::sqrt(var / double(n));
+}
+
+}  // namespace bdpttest

@@ -1,0 +1,24 @@
+// Rendering scene files with extra integrator parameters through the core API, for the bdpt
+// regression tests.
+#pragma once
+#include "core/image/image.h"
+#include "core/scene/scene.h"
+#include "core/xml/xml.h"
+#include <memory>
+#include <string>
+
+namespace bdpttest {
+
+// Loads `path` with `defines`; `integratorXml` (e.g. `<boolean name="strategies" value="true"/>`)
+// is added inside the file's <integrator> element. Returns an empty pointer and sets `why`
+// when plugins are missing.
+std::shared_ptr<lp::Scene> loadScene(const std::string& path, const lp::Defines& defines,
+                                     const std::string& integratorXml, std::string& why);
+
+// Renders `spp` passes with `seed`; the scene's own sampler count is ignored.
+lp::Image render(lp::Scene& scene, uint32_t spp, uint64_t seed);
+
+// Mean and standard error of the mean of channel c over all pixels.
+void meanAndError(const lp::Image& img, int c, double& mean, double& stderrOfMean);
+
+}  // namespace bdpttest

@@ -1,0 +1,2 @@
+# Benchmark scripts (not tests): copied next to the lightpath executable.
+configure_file(bench_path_vs_bdpt.sh ${CMAKE_BINARY_DIR}/bench_path_vs_bdpt.sh COPYONLY)
