@@ -125,7 +125,7 @@ Vec3 MicrofacetDistribution::sampleAll(const Point2& u) const {
     // The azimuth marginal of [AS00] is proportional to 1 / ((eU+2) cos^2 + (eV+2) sin^2), whose
     // inverse CDF is tan(phi) = sqrt((eU+2)/(eV+2)) tan(psi), kept in psi's quadrant by atan2.
     if (!isIsotropic())
-      phi = std::atan2(std::sqrt(exponentV_ + 2.f) * std::sin(psi), std::sqrt(exponentU_ + 2.f) * std::cos(psi));
+      phi = std::atan2(std::sqrt(exponentU_ + 2.f) * std::sin(psi), std::sqrt(exponentV_ + 2.f) * std::cos(psi));
     const float e = phongExponent(Vec3(std::cos(phi), std::sin(phi), 0.f));
     cosTheta = std::pow(u.x, 1.f / (e + 2.f));  // CDF of (e+2) cos^(e+1) in cos(theta) [W07 eq. 36]
   } else {

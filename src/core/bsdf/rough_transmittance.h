@@ -33,7 +33,10 @@ double roughDiffuseTransmittance(const MicrofacetDistribution& distr, float eta,
 // T(cos theta) and the diffuse transmittance tabulated for one distribution type and eta, over a
 // range of roughness (one node for a constant roughness). Lookups use Catmull-Rom splines in
 // cos(theta)^(1/4), where T is well behaved near grazing angles, and linear interpolation in
-// sqrt(alpha - alphaMin) over the roughness nodes.
+// sqrt(alpha - alphaMin) over the roughness nodes. Measured accuracy against a 200^2-node
+// quadrature: 3e-4 for eta > 1; for eta < 1 the curve has a kink at the critical angle that the
+// spline rounds off (errors up to 3e-3 near it), which is why roughplastic uses only the diffuse
+// value (accurate to 3e-4) on the interior side.
 class RoughTransmittanceTable {
  public:
   // withCurve = false computes only the diffuse transmittance (roughplastic's interior side).

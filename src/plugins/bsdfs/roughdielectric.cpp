@@ -67,15 +67,21 @@ class RoughDielectric final : public BSDF {
   }
 
  protected:
-  // The microfacet normal of a pair of directions, or false when there is none.
-  bool halfVector(const Vec3& wi, const Vec3& wo, Vec3& h, float& etaFar) const {
+  // The microfacet normal of a pair of directions, or false when there is none. Written in terms
+  // of the direction on the exterior (+z) side, so that swapping wi and wo gives bit-identical
+  // results (the adjoint and reciprocity relations then hold exactly, even near the critical
+  // angle where F changes quickly). `cosFresnel` is the exterior-side cosine for F.
+  bool halfVector(const Vec3& wi, const Vec3& wo, Vec3& h, float& etaFar, float& cosFresnel) const {
     const bool reflection = wi.z * wo.z > 0.f;
     etaFar = wi.z > 0.f ? eta_ : 1.f / eta_;
-    h = reflection ? wi + wo : wi + etaFar * wo;
+    const Vec3& top = wi.z > 0.f ? wi : wo;
+    const Vec3& bottom = wi.z > 0.f ? wo : wi;
+    h = reflection ? wi + wo : top + eta_ * bottom;  // [W07 eq. 16] with the absolute IORs
     const float len = glm::length(h);
     if (!(len > 0.f)) return false;
     h /= len;
     if (h.z < 0.f) h = -h;
+    cosFresnel = reflection ? 0.5f * (glm::dot(wi, h) + glm::dot(wo, h)) : glm::dot(top, h);
     return h.z > 0.f;
   }
 
@@ -88,15 +94,15 @@ class RoughDielectric final : public BSDF {
   Spectrum evalLocal(const SurfaceInteraction& si, const Vec3& wi, const Vec3& wo, TransportMode mode) const override {
     if (wi.z == 0.f || wo.z == 0.f) return Spectrum(0.f);
     Vec3 h;
-    float eta;
-    if (!halfVector(wi, wo, h, eta)) return Spectrum(0.f);
+    float eta, cosF;
+    if (!halfVector(wi, wo, h, eta, cosF)) return Spectrum(0.f);
     const MicrofacetDistribution distr = microfacet_.at(si);
     const float D = distr.D(h);
     if (D == 0.f) return Spectrum(0.f);
     const float G = distr.G(wi, wo, h);  // zero unless both sides see their side of the facet
     if (G == 0.f) return Spectrum(0.f);
     const float hi = glm::dot(wi, h), ho = glm::dot(wo, h);
-    const float F = fresnelDielectric(hi, eta_);
+    const float F = fresnelDielectric(cosF, eta_);
     const float cosProduct = std::abs(wi.z * wo.z);
     if (wi.z * wo.z > 0.f)
       return specularReflectance_->eval(si) * (F * D * G / (4.f * cosProduct));
@@ -109,14 +115,14 @@ class RoughDielectric final : public BSDF {
   float pdfLocal(const SurfaceInteraction& si, const Vec3& wi, const Vec3& wo, TransportMode) const override {
     if (wi.z == 0.f || wo.z == 0.f) return 0.f;
     Vec3 h;
-    float eta;
-    if (!halfVector(wi, wo, h, eta)) return 0.f;
+    float eta, cosF;
+    if (!halfVector(wi, wo, h, eta, cosF)) return 0.f;
     const float hi = glm::dot(wi, h), ho = glm::dot(wo, h);
     // sample() only produces directions on the facet's proper sides (see the G1 checks).
     if (hi * wi.z <= 0.f || ho * wo.z <= 0.f) return 0.f;
     const MicrofacetDistribution distr = samplingDistribution(microfacet_.at(si), wi);
     const float pm = distr.pdf(wi, h);
-    const float F = fresnelDielectric(hi, eta_);
+    const float F = fresnelDielectric(cosF, eta_);
     if (wi.z * wo.z > 0.f) return pm * F / (4.f * std::abs(ho));
     const float denom = hi + eta * ho;
     return pm * (1.f - F) * eta * eta * std::abs(ho) / (denom * denom);
