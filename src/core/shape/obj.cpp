@@ -61,14 +61,14 @@ TriangleMesh loadObj(const Properties& props) {
   size_t cornersWithNormal = 0, cornerCount = 0;
 
   auto addCorner = [&](const tinyobj::index_t& idx) -> uint32_t {
-    if (idx.vertex_index < 0 || size_t(idx.vertex_index) >= positionCount)
+    if (idx.vertex_index < 0 || idx.normal_index < -1 || idx.texcoord_index < -1)
+      failMeshFile(props, path, "a face has a relative (negative) index that points before the first entry");
+    if (size_t(idx.vertex_index) >= positionCount)
       failMeshFile(props, path, indexError("vertex", idx.vertex_index, positionCount));
     if (idx.normal_index >= 0 && size_t(idx.normal_index) >= normalCount)
       failMeshFile(props, path, indexError("normal", idx.normal_index, normalCount));
     if (idx.texcoord_index >= 0 && size_t(idx.texcoord_index) >= uvCount)
       failMeshFile(props, path, indexError("texture coordinate", idx.texcoord_index, uvCount));
-    if (idx.normal_index < -1 || idx.texcoord_index < -1)
-      failMeshFile(props, path, "a face has a relative index that points before the start of the file");
     ++cornerCount;
     if (idx.normal_index >= 0) ++cornersWithNormal;
     const CornerKey key{idx.vertex_index, idx.normal_index, idx.texcoord_index};

@@ -1,6 +1,8 @@
 // Fuzz-like robustness: every mesh file cut short at many offsets must give a LoadError (or,
-// for OBJ, whose every prefix may be a valid file, a LoadError or a mesh), never a crash.
+// for OBJ, whose every prefix may be a valid file, a LoadError or a mesh), never a crash; files
+// with random bytes overwritten must load or fail with a LoadError.
 #include "mesh_test_util.h"
+#include <random>
 
 using namespace lp;
 using namespace meshtest;
@@ -109,4 +111,32 @@ TEST(MeshTruncation, ObjPrefixesLoadOrFailCleanly) {
   // Until the first face is complete there is nothing to load.
   EXPECT_GE(o.loadErrors, bytes.find("f 1/1/1 2/1/1 5/2/1"));
   EXPECT_GE(o.loaded, 1u);  // the whole file
+}
+
+TEST(MeshCorruption, RandomBytesGiveALoadErrorOrAMesh) {
+  std::mt19937 rng(20240611);  // fixed seed: the same files on every run
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"obj", roofObj()},
+      {"ply", asciiPly()},
+      {"ply", binaryPly()},
+      {"serialized", serializedFile({serializedQuad(0.f), serializedQuad(1.f)})}};
+  ScratchDir dir;
+  size_t errors = 0, loaded = 0;
+  for (const auto& [type, good] : files) {
+    for (int variant = 0; variant < 150; ++variant) {
+      std::string bytes = good;
+      const int changes = 1 + int(rng() % 4);
+      for (int c = 0; c < changes; ++c) bytes[rng() % bytes.size()] = char(rng() & 0xFF);
+      Properties props = shapeProps(type, dir.write("corrupt." + type, bytes));
+      if (type == "serialized") props.setInt("shapeIndex", int64_t(variant % 2));
+      try {
+        createShape(type, props);
+        ++loaded;
+      } catch (const LoadError&) {
+        ++errors;
+      }
+    }
+  }
+  EXPECT_EQ(errors + loaded, 600u);
+  EXPECT_GT(errors, 100u);  // most corruptions are detected
 }
