@@ -4,6 +4,7 @@
 // subpath's own walk generated the vertex, pdfRev the density with which the walk from the
 // other end would have generated it.
 #pragma once
+#include "core/emitter/emitter.h"
 #include "core/math/vec.h"
 #include "core/scene/interaction.h"
 #include <cstdint>
@@ -44,14 +45,33 @@ struct PathVertex {
   bool hasNormal() const { return si.ng != Normal3(0.f); }
 };
 
+// These run several times per strategy: inline (the profile showed the calls).
+inline bool PathVertex::atInfinity() const {
+  return kind == VertexKind::Environment || (kind == VertexKind::Emitter && emitter && emitter->isInfinite());
+}
+
 // Unit direction from vertex `from` towards vertex `to` (towards the sky for `to` at infinity,
 // away from it for `from` at infinity).
-Vec3 directionBetween(const PathVertex& from, const PathVertex& to);
+inline Vec3 directionBetween(const PathVertex& from, const PathVertex& to) {
+  if (to.atInfinity()) return to.toSky;
+  if (from.atInfinity()) return -from.toSky;
+  const Vec3 d = to.p() - from.p();
+  const float len = glm::length(d);
+  return len > 0.f ? d / len : Vec3(0.f);
+}
 
 // A solid-angle density at `from` towards `to`, converted to an area density at `to`
 // (Veach's thesis, eq. 8.10: p_A = p_sigma |cos theta_to| / d^2). Vertices at infinity keep the
 // solid-angle density.
-double solidAngleToArea(double pdfSolidAngle, const PathVertex& from, const PathVertex& to);
+inline double solidAngleToArea(double pdfSolidAngle, const PathVertex& from, const PathVertex& to) {
+  if (to.atInfinity()) return pdfSolidAngle;
+  const Vec3 d = to.p() - from.p();
+  const double dist2 = double(glm::dot(d, d));
+  if (!(dist2 > 0.0)) return 0.0;
+  double cosTo = 1.0;
+  if (to.hasNormal()) cosTo = std::abs(double(glm::dot(to.ng(), d))) / std::sqrt(dist2);
+  return pdfSolidAngle * cosTo / dist2;
+}
 
 }  // namespace bidir
 }  // namespace lp

@@ -1,8 +1,7 @@
 // bdpt as a whole: the analytic furnace with every option, the per-strategy debug images
-// adding up to the image, the inner-path mode, determinism across thread counts, and
-// statistical agreement with `path` on the project's Cornell box.
+// adding up to the image, the inner-path mode, and determinism across thread counts.
+// (Agreement with `path` on the project's Cornell box: path_agreement_test.cpp, label slow.)
 #include "common/paths.h"
-#include "core/image/compare.h"
 #include "render_helpers.h"
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -135,28 +134,4 @@ TEST(BdptIntegrator, SameImageForOneAndTwoThreads) {
   double sum = 0;
   for (float v : one.pixels) sum += v;
   EXPECT_GT(sum, 0.0);
-}
-
-// bdpt against path on the project's own Cornell box, judged by the bias test with two path
-// renders standing in for the reference and its halves.
-TEST(BdptIntegrator, AgreesWithPathOnTheCornellBox) {
-  const std::string file = lptest::sourceDir() + "/scenes/cornell-box/scene.xml";
-  // path is far noisier here than bdpt (its variance is the "reference" noise of the test), so
-  // it gets many more samples.
-  const Defines base = {{"width", "48"}, {"height", "48"}, {"maxDepth", "8"}};
-  Defines dp = base, db = base;
-  dp["integrator"] = "path";
-  db["integrator"] = "bdpt";
-  auto path = load(file, dp, "");
-  auto bdpt = load(file, db, "");
-  ASSERT_TRUE(path && bdpt);
-  const Image p1 = bdpttest::render(*path, 512, 101), p2 = bdpttest::render(*path, 512, 102);
-  const Image b1 = bdpttest::render(*bdpt, 64, 1), b2 = bdpttest::render(*bdpt, 64, 2);
-  const Image pAvg = scaledAverage(p1, p2);
-  BiasTestInputs in{{b1, "bdpt seed 1"}, {b2, "bdpt seed 2"}, {pAvg, "path (avg)"}, {p1, "path seed 101"}, {p2, "path seed 102"}};
-  const BiasTestResult r = runBiasTest(in);
-  EXPECT_TRUE(r.pass) << r.report;
-  BiasTestOptions scaled;
-  scaled.scale = 1.02;
-  EXPECT_FALSE(runBiasTest(in, scaled).pass) << "the test must see a 2% bias";
 }
