@@ -31,7 +31,7 @@ void checkSampling(const BSDF& bsdf, const std::string& what, float cosThetaI, u
     EXPECT_NEAR(r.pdfIntegral, 1.0 - r.failedFraction, 0.02) << what;
     const WeightCheckResult w = checkSampleWeights(bsdf, si, wi, mode, 5000, seed + 3, 1e-4);
     EXPECT_EQ(w.failures, 0) << what << ": " << w.firstFailure;
-    EXPECT_GT(w.checked, 2500) << what;
+    EXPECT_GT(w.checked, 1000) << what;  // not vacuous (rough lobes lose up to half their samples below the horizon)
   }
 }
 
