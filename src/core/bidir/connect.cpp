@@ -63,14 +63,17 @@ bool canScatterSmoothly(const PathVertex& v) {
 }
 }  // namespace
 
-Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& sampler, MisPath& mis) {
+Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& sampler, MisPath& mis,
+                       const Emitter* chosen) {
   mis.n = 0;
   const float uLight = sampler.next1D();
   const Point2 uPos = sampler.next2D();
   const PathVertex& C = z[t - 1];
   if (t < 2 || !canScatterSmoothly(C)) return Spectrum(0.f);
   float pmf = 0.f;
-  const Emitter* e = scene.sampleEmitter(uLight, pmf);
+  const Emitter* e = chosen;
+  if (e) pmf = scene.emitterPmf(*e);
+  else e = scene.sampleEmitter(uLight, pmf);
   if (!e || !(pmf > 0.f)) return Spectrum(0.f);
   EmitterDirectSample ds;
   const Spectrum Li = e->sampleDirect(C.p(), uPos, ds);  // Le / pdf (solid angle)

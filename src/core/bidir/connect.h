@@ -28,8 +28,10 @@ struct MisPath {
 // (emitter = one of the emitters at infinity). t >= 2.
 Spectrum connectEmitterHit(const Scene& scene, const PathVertex* z, int t, const Emitter& emitter, MisPath& mis);
 
-// s = 1 by next-event estimation: samples an emitter and a point on it for z_{t-1} (t >= 2).
-Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& sampler, MisPath& mis);
+// s = 1 by next-event estimation: samples an emitter (or takes `chosen`, picked elsewhere with
+// the scene's selection pmf, e.g. by the emitter walk) and a point on it for z_{t-1} (t >= 2).
+Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& sampler, MisPath& mis,
+                       const Emitter* chosen = nullptr);
 
 // t = 1: y_{s-1} connected to the sensor (s >= 1). `raster` receives the film position.
 Spectrum connectSensor(const Scene& scene, const PathVertex* y, int s, Sampler& sampler, Point2& raster,

@@ -4,6 +4,8 @@
 #include "common/paths.h"
 #include "render_helpers.h"
 #include <gtest/gtest.h>
+#include <filesystem>
+#include <fstream>
 #include <tbb/global_control.h>
 
 using namespace lp;
@@ -134,4 +136,51 @@ TEST(BdptIntegrator, SameImageForOneAndTwoThreads) {
   double sum = 0;
   for (float v : one.pixels) sum += v;
   EXPECT_GT(sum, 0.0);
+}
+
+// sampleDirect = false takes s = 1 from the emitter walk's own choice of emitter; with an area
+// light and a point light together each must still be counted once. Compared with
+// sampleDirect = true (an independent estimator of the same image) on the mean. The point light's
+// samplingWeight makes the walk choose it 96% of the time, so that counting the area light
+// through the wrong choice (or missing it) moves the mean by many standard errors.
+TEST(BdptIntegrator, SampleDirectOffCountsEveryEmitterOnce) {
+  const std::string xml = R"(<scene version="0.6.0">
+  <integrator type="bdpt"><integer name="maxDepth" value="4"/></integrator>
+  <sensor type="perspective"><float name="fov" value="90"/>
+    <transform name="toWorld"><lookat origin="0.1, 0.2, 1.3" target="0, 0.4, -1" up="0, 1, 0"/></transform>
+    <sampler type="independent"><integer name="sampleCount" value="1"/></sampler>
+    <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="24"/><rfilter type="box"/></film>
+  </sensor>
+  <shape type="cube"><boolean name="flipNormals" value="true"/><transform name="toWorld"><scale value="1.5"/></transform>
+    <bsdf type="diffuse"><rgb name="reflectance" value="0.6, 0.6, 0.6"/></bsdf></shape>
+  <shape type="rectangle"><transform name="toWorld"><scale value="0.4"/><rotate x="1" angle="90"/><translate y="1.45"/></transform>
+    <emitter type="area"><rgb name="radiance" value="5, 5, 5"/></emitter></shape>
+  <emitter type="point"><point name="position" x="0.3" y="0.5" z="-0.2"/><rgb name="intensity" value="2, 2, 2"/>
+    <float name="samplingWeight" value="8"/></emitter>
+</scene>)";
+  const std::string dir = lptest::binaryDir() + "/bdpt-test-scenes";
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/two-lights.xml";
+  std::ofstream(file) << xml;
+  // Each variant renders two seeds: the image mean of their average, and its standard error
+  // from the per-pixel noise MSE(A1, A2) / 2 (the image's own structure does not count).
+  double mean[2], err[2];
+  for (int i = 0; i < 2; ++i) {
+    auto scene = load(file, {}, i == 0 ? "" : R"(<boolean name="sampleDirect" value="false"/>)");
+    ASSERT_TRUE(scene);
+    const Image a = bdpttest::render(*scene, 64, 21 + 2 * i), b = bdpttest::render(*scene, 64, 22 + 2 * i);
+    double sum = 0.0, diff2 = 0.0;
+    const size_t pixels = size_t(a.width) * a.height;
+    for (size_t p = 0; p < pixels; ++p) {
+      sum += 0.5 * (a.pixels[p * 3] + b.pixels[p * 3]);
+      diff2 += double(a.pixels[p * 3] - b.pixels[p * 3]) * (a.pixels[p * 3] - b.pixels[p * 3]);
+    }
+    mean[i] = sum / double(pixels);
+    const double noiseOfAverage = diff2 / double(pixels) / 2.0 / 2.0;  // per pixel, for (A1 + A2) / 2
+    err[i] = std::sqrt(noiseOfAverage / double(pixels));
+  }
+  const double combined = std::sqrt(err[0] * err[0] + err[1] * err[1]);
+  std::cout << "sampleDirect true: " << mean[0] << " +- " << err[0] << ", false: " << mean[1] << " +- " << err[1] << "\n";
+  EXPECT_NEAR(mean[1], mean[0], 5.0 * combined) << mean[0] << " +- " << err[0] << " vs " << mean[1] << " +- " << err[1];
+  EXPECT_LT(combined, 0.01 * mean[0]) << "the comparison must resolve a 5% error";
 }

@@ -48,11 +48,15 @@ void BidirectionalPathTracer::renderSample(const Scene& scene, const Vec2i& pixe
       account(0, t, connectEmitterHit(scene, z, t, *C.emitter, mis), raster, false);
     }
     if (C.kind != VertexKind::Surface) continue;
-    // s = 1: next-event estimation, or the emitter subpath's own start on a surface emitter.
+    // s = 1: next-event estimation; without sampleDirect, the emitter subpath's own y_0 (its
+    // point on a surface emitter, or a direct sample of the emitter it chose when that has no
+    // surface), so that each emitter is estimated exactly once, with the walk's selection pmf.
     if (t <= maxLength) {
-      const bool fromSubpath = !options_.sampleDirect && ny >= 1 && y[0].emitter && y[0].emitter->isOnSurface();
-      account(1, t, fromSubpath ? connectVertices(scene, y, 1, z, t, mis) : connectDirect(scene, z, t, sampler, mis),
-              raster, false);
+      Spectrum value(0.f);
+      if (options_.sampleDirect) value = connectDirect(scene, z, t, sampler, mis);
+      else if (ny >= 1 && y[0].emitter->isOnSurface()) value = connectVertices(scene, y, 1, z, t, mis);
+      else if (ny >= 1) value = connectDirect(scene, z, t, sampler, mis, y[0].emitter);
+      account(1, t, value, raster, false);
     }
     // s >= 2: connect the two subpaths' end vertices.
     for (int s = 2; s <= ny && s + t - 1 <= maxLength; ++s) account(s, t, connectVertices(scene, y, s, z, t, mis), raster, false);
