@@ -1,0 +1,103 @@
+// Every strict reference of ../shared/references/refs.tsv against two independent renders of
+// ours (seeds 1 and 2) with the bias test of ../shared/references/README.md: 4x4 block
+// averages, ratio <= 1.3, channel means within 1%. The sunsky dining room is exempt from the
+// bound (refs.tsv "strict = no"): its numbers are printed for the issue notes.
+//
+// The spp per scene is refs.tsv's suggestion (64) or more where our estimator's noise sits in
+// a few pixels and the variance estimate from two renders would be unstable.
+#include "common/render.h"
+#include "core/plugin/plugin.h"
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+
+namespace {
+
+struct RefCase {
+  std::string integrator, key;
+  uint32_t spp;
+};
+
+std::ostream& operator<<(std::ostream& os, const RefCase& c) { return os << c.integrator << "/" << c.key; }
+
+struct RefRow {
+  std::string reference, bench;
+  bool strict = true;
+};
+
+// Reads the row of refs.tsv for `key`.
+bool findRow(const std::string& key, RefRow& row) {
+  std::ifstream f(lptest::sharedDir() + "/references/refs.tsv");
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream cols(line);
+    std::string k, ref, bench, spp, strict;
+    std::getline(cols, k, '\t');
+    std::getline(cols, ref, '\t');
+    std::getline(cols, bench, '\t');
+    std::getline(cols, spp, '\t');
+    std::getline(cols, strict, '\t');
+    if (k != key) continue;
+    row.reference = ref.substr(0, ref.size() - 4);  // without ".exr"
+    row.bench = bench;
+    row.strict = strict != "no";
+    return true;
+  }
+  return false;
+}
+
+class ReferenceTest : public ::testing::TestWithParam<RefCase> {};
+
+TEST_P(ReferenceTest, BiasTestAgainstMitsuba) {
+  LP_REQUIRE_SHARED();
+  const RefCase& c = GetParam();
+  if (!lp::PluginRegistry::instance().exists(lp::ObjectKind::Integrator, c.integrator))
+    GTEST_SKIP() << "integrator plugin " << c.integrator << " is not built";
+  RefRow row;
+  ASSERT_TRUE(findRow(c.key, row)) << c.key << " is not in refs.tsv";
+  const lptest::Reference ref = lptest::loadReference(row.reference);
+  lptest::RenderRequest r;
+  r.scene = lptest::sharedDir() + "/scenes/" + row.bench;
+  r.integrator = c.integrator;
+  r.spp = c.spp;
+  r.seed = 1;
+  const lp::RenderResult a = lptest::renderScene(r);
+  r.seed = 2;
+  const lp::RenderResult b = lptest::renderScene(r);
+  const lp::BiasTestResult result = lptest::biasTest(a.image, b.image, ref);
+  std::cout << c << " at " << c.spp << " spp (" << a.seconds << " s + " << b.seconds << " s, invalid samples "
+            << a.counters.invalidSamples + b.counters.invalidSamples << "): " << result.report << "\n";
+  EXPECT_EQ(result.nonFiniteValues, 0u);
+  if (!row.strict) {
+    std::cout << c << ": exempt from the 1.3 bound (refs.tsv): ratio " << result.ratio << ", mean ratios "
+              << result.meanRatio[0] << " " << result.meanRatio[1] << " " << result.meanRatio[2] << "\n";
+    return;
+  }
+  EXPECT_TRUE(result.pass) << result.report;
+}
+
+std::vector<RefCase> cases() {
+  std::vector<RefCase> out;
+  for (const std::string integrator : {"path", "bdpt"}) {
+    const bool path = integrator == "path";
+    out.push_back({integrator, "cornell-box", 64});
+    out.push_back({integrator, "veach-mis", path ? 256u : 64u});
+    out.push_back({integrator, "veach-bidir", path ? 256u : 64u});
+    out.push_back({integrator, "veach-ajar", path ? 256u : 64u});
+    out.push_back({integrator, "living-room-2", 64});
+    out.push_back({integrator, "dining-room-arealight", 64});
+    out.push_back({integrator, "dining-room", 64});
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, ReferenceTest, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<RefCase>& info) {
+                           std::string name = info.param.integrator + "_" + info.param.key;
+                           for (char& ch : name)
+                             if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
+
+}  // namespace
