@@ -98,6 +98,11 @@ int renderScene(const std::string& path, const app::Options& o) {
   };
   if (!o.quiet) std::cerr << "Rendering " << path << " with " << scene->integrator().toString() << "\n";
   RenderResult r = render(*scene, ro);
+  if (r.passes == 0) {
+    // Interrupted before one whole pass: there is no image, and an existing file stays as it is.
+    std::cerr << "lightpath: interrupted before the first pass finished; nothing was written\n";
+    return 130;
+  }
   writeEXR(exrPath, r.image, metadata(r.passes, r.seconds, &r));
   writePNG(pngPath, r.image);
   for (const auto& [name, img] : scene->integrator().extraImages(r.passes)) {

@@ -103,7 +103,14 @@ std::shared_ptr<Scene> buildScene(const XmlNodePtr& root, const BuildOptions& op
   overrideIntegrator(*root, options.integratorOverride);
   bool hasIntegrator = false;
   for (const XmlChild& c : root->children) hasIntegrator |= c.node->kind == ObjectKind::Integrator;
-  if (!hasIntegrator) overrideIntegrator(*root, "path");
+  if (!hasIntegrator) {
+    // Mitsuba 0.6 falls back to its `direct` integrator; path with maxDepth 2 computes the
+    // same quantity (emitters seen directly plus direct illumination, with MIS).
+    overrideIntegrator(*root, "path");
+    for (XmlChild& c : root->children)
+      if (c.node->kind == ObjectKind::Integrator && !c.node->props.has("maxDepth")) c.node->props.setInt("maxDepth", 2, root->location);
+    logInfo("the scene names no integrator: using path with maxDepth 2 (direct illumination, as Mitsuba's default)");
+  }
   Builder builder;
   return std::dynamic_pointer_cast<Scene>(builder.instantiate(root));
 }

@@ -25,7 +25,8 @@ ObjectPtr buildObject(const XmlNodePtr& node);
 // the names that are available: so a user sees all that is missing at once.
 std::vector<LoadError> missingPlugins(const XmlNode& root);
 
-// Loads a scene file completely: parse, override, build. A scene without an integrator gets `path`.
+// Loads a scene file completely: parse, override, build. A scene without an integrator gets
+// `path` with maxDepth 2 (the equivalent of Mitsuba 0.6's default `direct`).
 std::shared_ptr<Scene> loadScene(const std::string& path, const Defines& defines = {}, const BuildOptions& options = {});
 
 }  // namespace lp

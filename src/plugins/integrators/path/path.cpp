@@ -43,13 +43,17 @@ class PathTracer final : public Integrator {
     Point3 prevP = ray.o;
     SurfaceInteraction si;
     bool hit = scene.intersect(ray, si);
+    // Mitsuba's hideEmitters hides emitters until the path has scattered at a non-null lobe,
+    // so lights seen through a mask or an index-matched boundary stay hidden too.
+    bool scattered = false;
     for (int depth = 1;; ++depth) {
+      const bool showEmitters = !hideEmitters_ || scattered;
       if (!hit) {
-        if (!scene.infiniteEmitters().empty() && !(depth == 1 && hideEmitters_))
+        if (!scene.infiniteEmitters().empty() && showEmitters)
           L += beta * environment(scene, ray.d, prevP, prevPdf, prevDelta);
         break;
       }
-      if (const Emitter* e = si.emitter(); e && !(depth == 1 && hideEmitters_)) {
+      if (const Emitter* e = si.emitter(); e && showEmitters) {
         const Spectrum Le = e->eval(si, -ray.d);
         if (!isBlack(Le)) {
           float w = 1.f;
@@ -61,6 +65,9 @@ class PathTracer final : public Integrator {
         }
       }
       if (maxDepth_ > 0 && depth >= maxDepth_) break;
+      // strictNormals: stop where the geometric and the shading normal put the incoming
+      // direction on different sides (Mitsuba 0.6 path tracer).
+      if (strictNormals_ && glm::dot(ray.d, si.ng) * Frame::cosTheta(si.wi) >= 0.f) break;
       const BSDF* bsdf = si.bsdf();
 
       if (bsdf->hasSmoothLobe()) L += beta * directLight(scene, si, *bsdf, sampler);
@@ -72,6 +79,7 @@ class PathTracer final : public Integrator {
       if (strictNormals_ && glm::dot(si.ng, wo) * Frame::cosTheta(bs.wo) <= 0.f) break;
       beta *= bs.weight;
       eta *= bs.eta;
+      scattered |= bs.sampledLobe != BSDFFlag::Null;
       prevPdf = bs.pdf;
       prevDelta = bs.isDelta();
       prevP = si.p;
@@ -145,4 +153,4 @@ LP_EXPORT_PLUGIN(integrator, "path", lp::PathTracer,
                  "- maxDepth (integer, -1): longest path in segments; 1 = emitters seen directly, 2 = direct light, -1 = unbounded\n"
                  "- rrDepth (integer, 5): path depth from which Russian roulette starts\n"
                  "- strictNormals (boolean, false): drop paths whose directions disagree between shading and geometric normals\n"
-                 "- hideEmitters (boolean, false): directly visible emitters appear black")
+                 "- hideEmitters (boolean, false): emitters seen directly (or only through null lobes such as masks) appear black")
