@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace lp {
 
@@ -227,23 +228,24 @@ MicrofacetSettings readMicrofacetSettings(const Properties& props, bool allowAni
     props.fail("distribution", "unknown microfacet distribution \"" + name +
                                    "\"; the known ones are \"beckmann\", \"ggx\" and \"phong\" (alias \"as\")");
 
-  const bool hasAlpha = props.has("alpha"), hasU = props.has("alphaU"), hasV = props.has("alphaV");
-  if (hasAlpha && (hasU || hasV))
-    props.fail(hasU ? "alphaU" : "alphaV", "give either \"alpha\" or both \"alphaU\" and \"alphaV\", not both kinds");
-  if (hasU != hasV)
-    props.fail(hasU ? "alphaU" : "alphaV", "anisotropic roughness needs both \"alphaU\" and \"alphaV\"");
-  if (hasU && !allowAnisotropic)
-    props.fail("alphaU", "\"" + props.pluginType() + "\" supports only isotropic roughness; use \"alpha\"");
-  if (hasU) {
-    out.alphaU = getTexture(props, "alphaU");
-    out.alphaV = getTexture(props, "alphaV");
-  } else {
-    out.alphaU = out.alphaV = getTexture(props, "alpha", 0.1f);
-  }
-  for (const char* key : {"alpha", "alphaU", "alphaV"}) {
-    if (!props.has(key)) continue;
-    const TexturePtr& t = std::string(key) == "alphaV" ? out.alphaV : out.alphaU;
-    if (t->isConstant() && !(t->maximum() >= 0.f))
+  // Mitsuba 0.6 reads alpha (default 0.1) first; alphaU and alphaV each default to it, so a
+  // lone alphaU is anisotropic with alphaV = alpha, and alpha beside alphaU/alphaV is allowed.
+  const bool hasU = props.has("alphaU"), hasV = props.has("alphaV");
+  if ((hasU || hasV) && !allowAnisotropic)
+    props.fail(hasU ? "alphaU" : "alphaV",
+               "\"" + props.pluginType() + "\" supports only isotropic roughness; use \"alpha\"");
+  const TexturePtr alpha = getTexture(props, "alpha", 0.1f);
+  out.alphaU = hasU ? getTexture(props, "alphaU") : alpha;
+  out.alphaV = hasV ? getTexture(props, "alphaV") : alpha;
+  // Equal constant roughnesses are isotropic (Mitsuba shares one texture then).
+  if (out.alphaU != out.alphaV && out.alphaU->isConstant() && out.alphaV->isConstant() &&
+      out.alphaU->mean() == out.alphaV->mean())
+    out.alphaV = out.alphaU;
+  const std::pair<const char*, const TexturePtr*> given[] = {
+      {"alpha", &alpha}, {"alphaU", &out.alphaU}, {"alphaV", &out.alphaV}};
+  for (const auto& [key, texture] : given) {
+    const Texture& t = **texture;
+    if (props.has(key) && t.isConstant() && !(t.maximum() >= 0.f))
       props.fail(key, std::string("\"") + key + "\" must be a roughness >= 0");
   }
   out.sampleVisible = props.getBool("sampleVisible", true) && out.type != MicrofacetType::Phong;

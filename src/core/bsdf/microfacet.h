@@ -83,7 +83,7 @@ class MicrofacetDistribution {
 // The roughness parameters shared by roughconductor, roughdielectric and roughplastic, read
 // from a plugin's Properties as Mitsuba 0.6 defines them:
 //   distribution: "beckmann" (default), "ggx", "phong" (alias "as");
-//   alpha (float or texture, 0.1), or both alphaU and alphaV for anisotropy (not with alpha);
+//   alpha (float or texture, 0.1); alphaU and alphaV (float or texture) each default to alpha;
 //   sampleVisible (bool, true).
 struct MicrofacetSettings {
   MicrofacetType type = MicrofacetType::Beckmann;
@@ -97,8 +97,8 @@ struct MicrofacetSettings {
   std::string toString() const;
 };
 
-// Throws LoadError for an unknown distribution, alpha together with alphaU/alphaV, only one of
-// alphaU/alphaV, negative roughness, or (allowAnisotropic = false) alphaU/alphaV at all.
+// Throws LoadError for an unknown distribution, negative roughness, or (allowAnisotropic = false)
+// alphaU/alphaV at all.
 MicrofacetSettings readMicrofacetSettings(const Properties& props, bool allowAnisotropic);
 
 }  // namespace lp

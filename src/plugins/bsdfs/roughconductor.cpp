@@ -105,7 +105,7 @@ LP_EXPORT_PLUGIN(bsdf, "roughconductor", lp::RoughConductor,
                  "Rough conductor (microfacet reflection off a metal), front side only.\n"
                  "- distribution (string, beckmann): beckmann | ggx | phong (alias as)\n"
                  "- alpha (float or texture, 0.1): roughness (Beckmann RMS slope); phong uses exponent 2/alpha^2 - 2\n"
-                 "- alphaU, alphaV (float or texture): anisotropic roughness along the tangents (both, instead of alpha)\n"
+                 "- alphaU, alphaV (float or texture, alpha): anisotropic roughness along the tangents; each defaults to alpha\n"
                  "- material (string, Cu): conductor name, or none for a perfect mirror\n"
                  "- eta, k (spectrum, from material): real and imaginary part of the conductor's IOR\n"
                  "- extEta (float or string, air): IOR of the surrounding dielectric\n"

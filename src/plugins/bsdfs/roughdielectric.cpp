@@ -172,7 +172,7 @@ LP_EXPORT_PLUGIN(bsdf, "roughdielectric", lp::RoughDielectric,
                  "Rough dielectric interface (microfacet reflection and refraction), both sides.\n"
                  "- distribution (string, beckmann): beckmann | ggx | phong (alias as)\n"
                  "- alpha (float or texture, 0.1): roughness (Beckmann RMS slope); phong uses exponent 2/alpha^2 - 2\n"
-                 "- alphaU, alphaV (float or texture): anisotropic roughness along the tangents (both, instead of alpha)\n"
+                 "- alphaU, alphaV (float or texture, alpha): anisotropic roughness along the tangents; each defaults to alpha\n"
                  "- intIOR (float or string, bk7): interior index of refraction\n"
                  "- extIOR (float or string, air): exterior index of refraction\n"
                  "- specularReflectance (spectrum or texture, 1): factor on the reflection\n"

@@ -116,14 +116,29 @@ TEST(Microfacet, SettingsFollowMitsubaRules) {
   Properties unknown;
   unknown.setString("distribution", "cauchy");
   EXPECT_THROW(readMicrofacetSettings(unknown, true), LoadError);
+  // Mitsuba 0.6: alphaU and alphaV each default to alpha (itself 0.1), so alpha may stand beside
+  // them and either may be given alone.
   Properties both;
   both.setFloat("alpha", 0.1f);
   both.setFloat("alphaU", 0.2f);
   both.setFloat("alphaV", 0.2f);
-  EXPECT_THROW(readMicrofacetSettings(both, true), LoadError);
+  const MicrofacetSettings bothS = readMicrofacetSettings(both, true);
+  EXPECT_TRUE(bothS.isotropic());
+  EXPECT_FLOAT_EQ(bothS.alphaU->maximum(), 0.2f);
   Properties onlyU;
   onlyU.setFloat("alphaU", 0.2f);
-  EXPECT_THROW(readMicrofacetSettings(onlyU, true), LoadError);
+  const MicrofacetSettings onlyUS = readMicrofacetSettings(onlyU, true);
+  EXPECT_FALSE(onlyUS.isotropic());
+  EXPECT_FLOAT_EQ(onlyUS.alphaU->maximum(), 0.2f);
+  EXPECT_FLOAT_EQ(onlyUS.alphaV->maximum(), 0.1f);
+  Properties alphaAndV;
+  alphaAndV.setFloat("alpha", 0.3f);
+  alphaAndV.setFloat("alphaV", 0.05f);
+  const MicrofacetSettings alphaAndVS = readMicrofacetSettings(alphaAndV, true);
+  EXPECT_FLOAT_EQ(alphaAndVS.alphaU->maximum(), 0.3f);
+  EXPECT_FLOAT_EQ(alphaAndVS.alphaV->maximum(), 0.05f);
+  EXPECT_EQ(alphaAndVS.at(makeTestInteraction()).alphaV(), 0.05f);
+  EXPECT_THROW(readMicrofacetSettings(onlyU, false), LoadError);
   Properties aniso;
   aniso.setFloat("alphaU", 0.2f);
   aniso.setFloat("alphaV", 0.3f);
@@ -145,6 +160,19 @@ TEST(Microfacet, PluginsRejectBadParameters) {
   aniso.setFloat("alphaV", 0.3f);
   EXPECT_THROW(makeBSDF("roughplastic", aniso), LoadError);
   EXPECT_NO_THROW(makeBSDF("roughconductor", aniso));
+  // A lone alphaU is anisotropic against alphaV = alpha = 0.1 (Mitsuba 0.6 defaults).
+  Properties loneU, explicitUV;
+  loneU.setFloat("alphaU", 0.3f);
+  explicitUV.setFloat("alphaU", 0.3f);
+  explicitUV.setFloat("alphaV", 0.1f);
+  for (const char* plugin : {"roughconductor", "roughdielectric"}) {
+    auto a = makeBSDF(plugin, loneU), b = makeBSDF(plugin, explicitUV);
+    const SurfaceInteraction si = makeTestInteraction();
+    const Vec3 wi = glm::normalize(Vec3(0.3f, 0.2f, 0.9f)), wo = glm::normalize(Vec3(-0.5f, 0.1f, 0.8f));
+    const float fa = a->eval(si, wi, wo, TransportMode::Radiance).x;
+    EXPECT_GT(fa, 0.f) << plugin;
+    EXPECT_EQ(fa, b->eval(si, wi, wo, TransportMode::Radiance).x) << plugin;
+  }
   Properties metal;
   metal.setString("material", "unobtainium");
   EXPECT_THROW(makeBSDF("roughconductor", metal), LoadError);
