@@ -1,0 +1,135 @@
+// The lightpath executable's output options: -r writes the image while the render is still
+// running; -q prints nothing for a clean scene; -z prints no progress; the EXR header records
+// the spp and seed that were asked for.
+#include "common/paths.h"
+#include "core/image/exr_io.h"
+#include "test_scenes.h"
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::string lookup(const lp::ImageMetadata& md, const std::string& key) {
+  for (const auto& [k, v] : md)
+    if (k == key) return v;
+  return "<absent>";
+}
+
+class LightpathOutput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("lightpath-render-cli-" + std::to_string(getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    scene_ = (dir_ / "room.xml").string();
+    lptest::writeFile(scene_, lptest::litRoomXml());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // Runs lightpath with stdout and stderr in separate files; returns the exit code.
+  int run(const std::string& args) {
+    const std::string cmd = lptest::lightpathExe() + " -p 2 " + args + " >" + (dir_ / "out.txt").string() + " 2>" +
+                            (dir_ / "err.txt").string();
+    const int status = std::system(cmd.c_str());
+    out_ = readText(dir_ / "out.txt");
+    err_ = readText(dir_ / "err.txt");
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  fs::path dir_;
+  std::string scene_, out_, err_;
+};
+
+TEST_F(LightpathOutput, QuietPrintsNothingForACleanScene) {
+  const std::string exr = (dir_ / "q.exr").string();
+  ASSERT_EQ(run("-q -o " + exr + " " + scene_), 0) << err_;
+  EXPECT_EQ(err_, "");
+  EXPECT_EQ(out_, "");
+  EXPECT_TRUE(fs::exists(exr));
+  // Without -q the same run does talk (so the emptiness above means something).
+  ASSERT_EQ(run("-o " + exr + " " + scene_), 0) << err_;
+  EXPECT_NE(err_.find("Statistics"), std::string::npos) << err_;
+}
+
+TEST_F(LightpathOutput, NoProgressHasNoProgressLines) {
+  const std::string exr = (dir_ / "z.exr").string();
+  ASSERT_EQ(run("-z --spp 16 -o " + exr + " " + scene_), 0) << err_;
+  // The progress display writes "Rendering: NN%" lines (no terminal) or a "Rendering [###]" bar.
+  EXPECT_EQ(err_.find("Rendering:"), std::string::npos) << err_;
+  EXPECT_EQ(err_.find("Rendering ["), std::string::npos) << err_;
+  EXPECT_NE(err_.find("Statistics"), std::string::npos) << err_;  // -z is not -q
+  // Without -z the progress lines are there.
+  ASSERT_EQ(run("--spp 16 -o " + exr + " " + scene_), 0) << err_;
+  EXPECT_NE(err_.find("Rendering:"), std::string::npos) << err_;
+}
+
+TEST_F(LightpathOutput, HeaderRecordsTheSppAndSeedAsked) {
+  const std::string exr = (dir_ / "m.exr").string();
+  ASSERT_EQ(run("-q --spp 3 --seed 42 -o " + exr + " " + scene_), 0) << err_;
+  const lp::ImageMetadata md = lp::readEXRMetadata(exr);
+  EXPECT_EQ(lookup(md, "lightpath.spp"), "3");
+  EXPECT_EQ(lookup(md, "lightpath.seed"), "42");
+  EXPECT_EQ(lookup(md, "lightpath.invalidSamples"), "0");
+  ASSERT_EQ(run("-q --spp 5 --seed 0 -o " + exr + " " + scene_), 0) << err_;
+  const lp::ImageMetadata md2 = lp::readEXRMetadata(exr);
+  EXPECT_EQ(lookup(md2, "lightpath.spp"), "5");
+  EXPECT_EQ(lookup(md2, "lightpath.seed"), "0");
+}
+
+TEST_F(LightpathOutput, WriteIntervalWritesAReadableImageDuringTheRender) {
+  const fs::path exr = dir_ / "r.exr";
+  const std::string exe = lptest::lightpathExe();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stderr);
+    execl(exe.c_str(), exe.c_str(), "-q", "-p", "1", "-r", "0.2", "--time-limit", "1.5", "-o", exr.c_str(), scene_.c_str(),
+          (char*)nullptr);
+    _exit(127);
+  }
+  // Poll while the child runs. An intermediate file has no lightpath.invalidSamples (only the
+  // final write knows the render's counters).
+  bool seenWhileRunning = false;
+  std::string intermediateSpp;
+  int status = 0;
+  for (;;) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (!seenWhileRunning && fs::exists(exr)) {
+      try {
+        const lp::ImageMetadata md = lp::readEXRMetadata(exr.string());
+        const lp::Image img = lp::readImage(exr.string());
+        if (lookup(md, "lightpath.invalidSamples") == "<absent>" && img.width == 32 && img.height == 32) {
+          seenWhileRunning = true;
+          intermediateSpp = lookup(md, "lightpath.spp");
+        }
+      } catch (const std::exception&) {
+        // Caught between the rename and the read: try again.
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_TRUE(seenWhileRunning) << "no intermediate image appeared while lightpath was running";
+  const lp::ImageMetadata final = lp::readEXRMetadata(exr.string());
+  std::printf("  intermediate image at %s spp, final %s spp\n", intermediateSpp.c_str(),
+              lookup(final, "lightpath.spp").c_str());
+  EXPECT_EQ(lookup(final, "lightpath.invalidSamples"), "0");
+  EXPECT_LT(std::stoll(intermediateSpp), std::stoll(lookup(final, "lightpath.spp")));
+}
+
+}  // namespace

@@ -1,0 +1,71 @@
+// Invalid radiance (NaN, Inf, negative) never reaches the film: the SampleSink drops and counts
+// it, and a render whose emitter radiance overflows to Inf reports it and writes finite pixels.
+#include "core/integrator/integrator.h"
+#include "core/plugin/plugin.h"
+#include "core/render/renderer.h"
+#include "test_scenes.h"
+#include <cmath>
+#include <gtest/gtest.h>
+#include <limits>
+#include <tbb/global_control.h>
+
+namespace {
+
+std::shared_ptr<lp::ReconstructionFilter> boxFilter() {
+  lp::Properties p("box");
+  return std::dynamic_pointer_cast<lp::ReconstructionFilter>(
+      lp::PluginRegistry::instance().create(lp::ObjectKind::RFilter, "box", p));
+}
+
+TEST(SampleSink, DropsAndCountsNaNInfinityAndNegativeValues) {
+  auto filter = boxFilter();
+  lp::ImageBlock block({0, 0}, {4, 4}, filter.get());
+  lp::SplatList splats;
+  lp::Counters counters;
+  lp::SampleSink sink(block, splats, counters);
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const lp::Point2 px(1.5f, 1.5f);
+  sink.add(px, lp::Spectrum(nan, 1.f, 1.f));
+  EXPECT_EQ(counters.invalidSamples, 1u);
+  sink.add(px, lp::Spectrum(1.f, inf, 1.f));
+  EXPECT_EQ(counters.invalidSamples, 2u);
+  sink.add(px, lp::Spectrum(1.f, 1.f, -0.5f));
+  EXPECT_EQ(counters.invalidSamples, 3u);
+  sink.add(px, lp::Spectrum(-inf));
+  EXPECT_EQ(counters.invalidSamples, 4u);
+  EXPECT_EQ(counters.samples, 0u);
+  for (const glm::dvec4& v : block.data()) EXPECT_EQ(v, glm::dvec4(0.0));
+  // Splats: the same rule.
+  sink.splat(px, lp::Spectrum(nan));
+  sink.splat(px, lp::Spectrum(inf, 0.f, 0.f));
+  sink.splat(px, lp::Spectrum(0.f, -1.f, 0.f));
+  EXPECT_EQ(counters.invalidSamples, 7u);
+  EXPECT_TRUE(splats.empty());
+  EXPECT_EQ(counters.splats, 0u);
+  // Valid values pass through and are counted as samples / splats.
+  sink.add(px, lp::Spectrum(2.f, 0.f, 3.f));
+  sink.splat(px, lp::Spectrum(1.f));
+  EXPECT_EQ(counters.samples, 1u);
+  EXPECT_EQ(counters.splats, 1u);
+  EXPECT_EQ(counters.invalidSamples, 7u);
+  const glm::dvec4 pixel = block.data()[1 * 4 + 1];
+  EXPECT_EQ(pixel, glm::dvec4(2.0, 0.0, 3.0, 1.0));
+}
+
+TEST(SampleSink, OverflowingEmitterRadianceIsReportedAndThePixelsStayFinite) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
+  // 1e39 is beyond float's range (3.4e38): the radiance becomes +Inf when it is stored.
+  auto scene = lptest::buildFromXml(lptest::litRoomXml(), {{"radiance", "1e39"}, {"width", "16"}, {"height", "16"}});
+  lp::RenderOptions ro;
+  ro.spp = 2;
+  ro.sppGiven = true;
+  ro.progress = false;
+  const lp::RenderResult r = lp::render(*scene, ro);
+  std::printf("  invalid samples %llu of %llu\n", (unsigned long long)r.counters.invalidSamples,
+              (unsigned long long)(r.counters.invalidSamples + r.counters.samples));
+  EXPECT_GT(r.counters.invalidSamples, 0u);
+  EXPECT_EQ(r.counters.invalidSamples + r.counters.samples, 16u * 16u * 2u);
+  for (float v : r.image.pixels) ASSERT_TRUE(std::isfinite(v) && v >= 0.f) << v;
+}
+
+}  // namespace
