@@ -42,6 +42,59 @@ TEST(Mask, ChiSquareNullLobeAndScaledEval) {
   }
 }
 
+// Mitsuba 0.6: the opacity is a colour. The nested lobe is picked with probability lum(opacity)
+// (Rec. 709), its value scaled by the colour; the pass-through weight is (1 - opacity) / (1 - lum).
+TEST(Mask, ColourOpacityWeighsEachChannel) {
+  const Spectrum opacity(0.9f, 0.2f, 0.5f);
+  const float prob = luminance(opacity);  // 0.3705, far from the channel mean 0.533
+  Properties p;
+  p.setColor("opacity", opacity);
+  p.addChild(diffuse(0.7f));
+  auto b = makeBSDF("mask", p);
+  const SurfaceInteraction si = makeTestInteraction();
+  const Vec3 wi = directionFromCos(0.6f), wo = directionFromCos(0.2f, 2.f);
+  const Spectrum f = b->eval(si, wi, wo, TransportMode::Radiance);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(f[c], opacity[c] * 0.7f * InvPi, 1e-6f) << c;
+  EXPECT_NEAR(b->pdf(si, wi, wo, TransportMode::Radiance), prob * Frame::cosTheta(wo) * InvPi, 1e-6f);
+  // Lobe choice at the luminance: just below it the nested BSDF, just above the pass-through.
+  BSDFSample s;
+  ASSERT_TRUE(b->sample(si, wi, prob * 0.999f, Point2(0.3f, 0.6f), TransportMode::Radiance, s));
+  EXPECT_EQ(s.sampledLobe, uint32_t(BSDFFlag::DiffuseReflection));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.weight[c], 0.7f * opacity[c] / prob, 1e-5f) << c;
+  ASSERT_TRUE(b->sample(si, wi, prob * 1.001f, Point2(0.3f, 0.6f), TransportMode::Radiance, s));
+  EXPECT_EQ(s.sampledLobe, uint32_t(BSDFFlag::Null));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.weight[c], (1.f - opacity[c]) / (1.f - prob), 1e-5f) << c;
+  for (TransportMode m : kModes) {
+    expectChi2(*b, 0.5f, m);
+    expectWeightsConsistent(*b, 0.5f, m);
+  }
+  // Unbiased per channel: the mean weight is opacity * albedo + (1 - opacity).
+  const AlbedoEstimate e = sampledAlbedo(*b, 0.6f, TransportMode::Radiance, 200000);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(e.mean[c], opacity[c] * 0.7f + (1.f - opacity[c]), 4.f * e.stdError[c] + 1e-6f) << c;
+}
+
+// Fully transparent and fully opaque masks: only one lobe is ever sampled, with weight 1 x lobe.
+TEST(Mask, OpacityZeroAndOne) {
+  const SurfaceInteraction si = makeTestInteraction();
+  const Vec3 wi = directionFromCos(0.6f), wo = directionFromCos(0.2f, 2.f);
+  for (float opacity : {0.f, 1.f}) {
+    Properties p;
+    p.setFloat("opacity", opacity);
+    p.addChild(diffuse(0.7f));
+    auto b = makeBSDF("mask", p);
+    EXPECT_NEAR(b->eval(si, wi, wo, TransportMode::Radiance).x, opacity * 0.7f * InvPi, 1e-6f);
+    EXPECT_NEAR(b->pdf(si, wi, wo, TransportMode::Radiance), opacity * Frame::cosTheta(wo) * InvPi, 1e-6f);
+    for (float uLobe : {0.f, 0.5f, OneMinusEpsilon}) {
+      BSDFSample s;
+      ASSERT_TRUE(b->sample(si, wi, uLobe, Point2(0.3f, 0.6f), TransportMode::Radiance, s));
+      EXPECT_EQ(s.sampledLobe, opacity == 0.f ? uint32_t(BSDFFlag::Null) : uint32_t(BSDFFlag::DiffuseReflection));
+      EXPECT_NEAR(s.weight.y, opacity == 0.f ? 1.f : 0.7f, 1e-6f);
+      EXPECT_TRUE(std::isfinite(s.pdf) && s.pdf > 0.f);
+    }
+  }
+}
+
 // Height = slope * u: the bumped normal is (-slope, 0, 1) / |.| for dp/du = (1,0,0), dp/dv = (0,1,0).
 class RampTexture final : public Texture {
  public:
