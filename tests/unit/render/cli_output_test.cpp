@@ -1,5 +1,6 @@
 // The lightpath executable's output options: -r writes the image while the render is still
-// running; -q prints nothing for a clean scene; -z prints no progress; the EXR header records
+// running; --time-limit renders whole passes (the image equals a --spp render of as many
+// passes); -q prints nothing for a clean scene; -z prints no progress; the EXR header records
 // the spp and seed that were asked for.
 #include "common/paths.h"
 #include "core/image/exr_io.h"
@@ -87,6 +88,20 @@ TEST_F(LightpathOutput, HeaderRecordsTheSppAndSeedAsked) {
   const lp::ImageMetadata md2 = lp::readEXRMetadata(exr);
   EXPECT_EQ(lookup(md2, "lightpath.spp"), "5");
   EXPECT_EQ(lookup(md2, "lightpath.seed"), "0");
+}
+
+TEST_F(LightpathOutput, TimeLimitImageEqualsARenderOfTheSamePassCount) {
+  const std::string timed = (dir_ / "timed.exr").string(), fixed = (dir_ / "fixed.exr").string();
+  ASSERT_EQ(run("-q --time-limit 0.3 --seed 9 -o " + timed + " " + scene_), 0) << err_;
+  const std::string spp = lookup(lp::readEXRMetadata(timed), "lightpath.spp");
+  std::printf("  --time-limit 0.3 rendered %s passes\n", spp.c_str());
+  ASSERT_GE(std::stoll(spp), 1);
+  ASSERT_EQ(run("-q --spp " + spp + " --seed 9 -o " + fixed + " " + scene_), 0) << err_;
+  const lp::Image a = lp::readImage(timed), b = lp::readImage(fixed);
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  size_t differing = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) differing += a.pixels[i] != b.pixels[i];
+  EXPECT_EQ(differing, 0u);
 }
 
 TEST_F(LightpathOutput, WriteIntervalWritesAReadableImageDuringTheRender) {
