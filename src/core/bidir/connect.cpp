@@ -43,6 +43,10 @@ void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVert
   const PathVertex& first = s > 0 ? Y(0) : Z(t - 1);
   if (first.kind == VertexKind::Emitter && first.emitter && first.emitter->isDelta()) x[0].pdfSensor = 0.0;
   if (scene.sensor().isDeltaPosition()) x[n - 1].pdfLight = 0.0;
+  // An emitter at infinity has no point to join to the sensor (connectSensor needs one): for
+  // the two-vertex path "sky seen directly" the strategy s = 1, t = 1 does not exist, and
+  // marking the sensor end as unconnectable removes exactly that strategy (s = 2 is already out).
+  if (n == 2 && first.atInfinity()) x[1].delta = true;
 }
 
 Spectrum connectEmitterHit(const Scene& scene, const PathVertex* z, int t, const Emitter& emitter, MisPath& mis) {

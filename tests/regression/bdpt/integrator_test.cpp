@@ -184,3 +184,28 @@ TEST(BdptIntegrator, SampleDirectOffCountsEveryEmitterOnce) {
   EXPECT_NEAR(mean[1], mean[0], 5.0 * combined) << mean[0] << " +- " << err[0] << " vs " << mean[1] << " +- " << err[1];
   EXPECT_LT(combined, 0.01 * mean[0]) << "the comparison must resolve a 5% error";
 }
+
+// Only a constant sky in view (the one shape sits behind the camera): every pixel is exactly
+// the sky's radiance. Directly seen sky has the strategies s = 0 only (there is no s = 1, t = 1
+// for an emitter at infinity), so its weight must be one.
+TEST(BdptIntegrator, ConstantSkySeenDirectlyIsExact) {
+  const std::string xml = R"(<scene version="0.6.0">
+  <integrator type="bdpt"/>
+  <sensor type="perspective"><float name="fov" value="60"/>
+    <transform name="toWorld"><lookat origin="0, 0, 0" target="0, 0, -1" up="0, 1, 0"/></transform>
+    <sampler type="independent"><integer name="sampleCount" value="1"/></sampler>
+    <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="12"/><rfilter type="box"/></film>
+  </sensor>
+  <shape type="sphere"><point name="center" x="0" y="0" z="3"/><float name="radius" value="0.5"/></shape>
+  <emitter type="constant"><rgb name="radiance" value="1, 0.8, 0.6"/></emitter>
+</scene>)";
+  const std::string dir = lptest::binaryDir() + "/bdpt-test-scenes";
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/sky.xml";
+  std::ofstream(file) << xml;
+  auto scene = load(file, {}, "");
+  ASSERT_TRUE(scene);
+  const Image img = bdpttest::render(*scene, 4, 1);
+  const float sky[3] = {1.f, 0.8f, 0.6f};
+  for (size_t i = 0; i < img.pixels.size(); ++i) EXPECT_NEAR(img.pixels[i], sky[i % 3], 1e-5) << "value " << i;
+}
