@@ -6,6 +6,7 @@
 #include "core/image/exr_io.h"
 #include "test_scenes.h"
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -102,6 +103,20 @@ TEST_F(LightpathOutput, TimeLimitImageEqualsARenderOfTheSamePassCount) {
   size_t differing = 0;
   for (size_t i = 0; i < a.pixels.size(); ++i) differing += a.pixels[i] != b.pixels[i];
   EXPECT_EQ(differing, 0u);
+}
+
+TEST_F(LightpathOutput, OverflowingRadianceIsReportedAndTheFileHasOnlyFinitePixels) {
+  const std::string exr = (dir_ / "inf.exr").string();
+  // 1e39 overflows float: the light's radiance is +Inf.
+  ASSERT_EQ(run("-z --spp 2 -D radiance=1e39 -D width=16 -D height=16 -o " + exr + " " + scene_), 0) << err_;
+  const std::string invalid = lookup(lp::readEXRMetadata(exr), "lightpath.invalidSamples");
+  std::printf("  lightpath.invalidSamples = %s\n", invalid.c_str());
+  ASSERT_NE(invalid, "<absent>");
+  EXPECT_GT(std::stoll(invalid), 0);
+  EXPECT_NE(err_.find("invalid samples     " + invalid + " "), std::string::npos) << err_;
+  const lp::Image img = lp::readImage(exr);
+  ASSERT_EQ(img.width, 16);
+  for (float v : img.pixels) ASSERT_TRUE(std::isfinite(v) && v >= 0.f) << v;
 }
 
 TEST_F(LightpathOutput, WriteIntervalWritesAReadableImageDuringTheRender) {

@@ -60,3 +60,18 @@ TEST(LightSelection, ProportionalToLuminanceOfPower) {
 }
 
 }  // namespace
+
+namespace {
+
+// samplingWeight multiplies an area light's power, and so its share.
+TEST(LightSelection, SamplingWeightScalesTheShare) {
+  std::string xml = twoLightsXml;
+  const std::string first = R"(<emitter type="area"><rgb name="radiance" value="2"/>)";
+  xml.replace(xml.find(first), first.size(), R"(<emitter type="area"><rgb name="radiance" value="2"/><float name="samplingWeight" value="3"/>)");
+  auto scene = lptest::buildFromXml(xml);
+  double big = 0;
+  for (const auto& e : scene->emitters()) big = std::max(big, double(scene->emitterPmf(*e)));
+  EXPECT_NEAR(big, 24.0 / (24.0 + 4.5758 + 2.0), 1e-4);
+}
+
+}  // namespace
