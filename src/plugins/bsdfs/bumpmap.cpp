@@ -4,6 +4,7 @@
 // P = p + d(u, v) n has tangents dp/du + (dd/du) n and dp/dv + (dd/dv) n (the term d dn/du is
 // dropped: the hit carries no normal derivatives, and bumps are small).
 #include "core/bsdf/bsdf.h"
+#include "core/bsdf/energy.h"
 #include "core/plugin/plugin.h"
 #include "core/texture/texture.h"
 
@@ -20,6 +21,8 @@ class BumpMap final : public BSDF {
     nested_ = std::dynamic_pointer_cast<const BSDF>(nested[0]);
     height_ = std::dynamic_pointer_cast<const Texture>(textures[0]);
     flags_ = nested_->flags() | BSDFFlag::SpatiallyVarying;
+    // Mitsuba 0.6 accepts this key on every BSDF; it has no bounded parameter here.
+    readEnsureEnergyConservation(props);
   }
 
   Spectrum albedo(const SurfaceInteraction& si) const override { return nested_->albedo(si); }

@@ -1,6 +1,7 @@
 // Smooth conductor (polished metal): mirror reflection weighted by the exact conductor Fresnel
 // term. One-sided, like Mitsuba 0.6's `conductor` (wrap it in `twosided` for both sides).
 #include "core/bsdf/bsdf.h"
+#include "core/bsdf/energy.h"
 #include "core/bsdf/fresnel.h"
 #include "core/bsdf/ior.h"
 #include "core/plugin/plugin.h"
@@ -31,7 +32,8 @@ class Conductor final : public BSDF {
  public:
   explicit Conductor(const Properties& props) {
     readConductorIOR(props, eta_, k_);
-    reflectance_ = getTexture(props, "specularReflectance", 1.f);
+    reflectance_ =
+        ensureEnergyConservation(props, "specularReflectance", getTexture(props, "specularReflectance", 1.f));
     flags_ = BSDFFlag::DeltaReflection | BSDFFlag::FrontSideOnly |
              (reflectance_->isConstant() ? 0u : uint32_t(BSDFFlag::SpatiallyVarying));
   }
@@ -77,4 +79,5 @@ LP_EXPORT_PLUGIN(bsdf, "conductor", lp::Conductor,
                  "- eta (spectrum, from material): real part of the conductor's IOR\n"
                  "- k (spectrum, from material): imaginary part (absorption coefficient)\n"
                  "- extEta (float or material name, \"air\"): IOR of the exterior dielectric\n"
-                 "- specularReflectance (spectrum or texture, 1): factor on the reflected component")
+                 "- specularReflectance (spectrum or texture, 1): factor on the reflected component\n"
+                 "- ensureEnergyConservation (boolean, true): scale a specularReflectance above 1 below 1 (with a warning)")

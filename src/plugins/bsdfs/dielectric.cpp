@@ -1,6 +1,7 @@
 // Smooth dielectric interface (glass, water): Fresnel-weighted mirror reflection and refraction,
 // both delta lobes. Parameters as Mitsuba 0.6's `dielectric`.
 #include "core/bsdf/bsdf.h"
+#include "core/bsdf/energy.h"
 #include "core/bsdf/fresnel.h"
 #include "core/bsdf/ior.h"
 #include "core/plugin/plugin.h"
@@ -15,8 +16,11 @@ class Dielectric final : public BSDF {
     const float intIOR = lookupIOR(props, "intIOR", "bk7");
     const float extIOR = lookupIOR(props, "extIOR", "air");
     eta_ = intIOR / extIOR;
-    reflectance_ = getTexture(props, "specularReflectance", 1.f);
-    transmittance_ = getTexture(props, "specularTransmittance", 1.f);
+    // Each factor is kept below 1 on its own, as Mitsuba 0.6 does (core/bsdf/energy.h).
+    reflectance_ =
+        ensureEnergyConservation(props, "specularReflectance", getTexture(props, "specularReflectance", 1.f));
+    transmittance_ =
+        ensureEnergyConservation(props, "specularTransmittance", getTexture(props, "specularTransmittance", 1.f));
     // A lobe whose weight is constant zero is left out of the flags, so integrators can skip it.
     const bool reflects = !(reflectance_->isConstant() && reflectance_->maximum() == 0.f);
     const bool transmits = !(transmittance_->isConstant() && transmittance_->maximum() == 0.f);
@@ -90,4 +94,5 @@ LP_EXPORT_PLUGIN(bsdf, "dielectric", lp::Dielectric,
                  "- intIOR (float or material name, \"bk7\"): interior index of refraction\n"
                  "- extIOR (float or material name, \"air\"): exterior index of refraction\n"
                  "- specularReflectance (spectrum or texture, 1): factor on the reflected component\n"
-                 "- specularTransmittance (spectrum or texture, 1): factor on the transmitted component")
+                 "- specularTransmittance (spectrum or texture, 1): factor on the transmitted component\n"
+                 "- ensureEnergyConservation (boolean, true): scale a reflectance or transmittance above 1 below 1 (with a warning)")

@@ -1,6 +1,6 @@
 // Lambertian reflection, one-sided like Mitsuba's `diffuse` (wrap it in `twosided` for both sides).
 #include "core/bsdf/bsdf.h"
-#include "core/log.h"
+#include "core/bsdf/energy.h"
 #include "core/math/warp.h"
 #include "core/plugin/plugin.h"
 #include "core/texture/texture.h"
@@ -13,10 +13,8 @@ class Diffuse final : public BSDF {
   explicit Diffuse(const Properties& props) {
     // Mitsuba 0.6 accepts both names for the albedo.
     const std::string key = props.has("reflectance") ? "reflectance" : "diffuseReflectance";
-    reflectance_ = getTexture(props, key, 0.5f);
-    // Mitsuba 0.6 accepts such values, so this is a warning (an error only under -w).
-    if (reflectance_->isConstant() && reflectance_->maximum() > 1.f)
-      logWarning(props.location(key), "\"" + key + "\": a diffuse reflectance above 1 creates energy; use values in [0, 1]");
+    // Above 1 it is scaled below 1 with a warning (core/bsdf/energy.h), as Mitsuba 0.6 does.
+    reflectance_ = ensureEnergyConservation(props, key, getTexture(props, key, 0.5f));
     flags_ = BSDFFlag::DiffuseReflection | BSDFFlag::FrontSideOnly |
              (reflectance_->isConstant() ? 0u : uint32_t(BSDFFlag::SpatiallyVarying));
   }
@@ -54,4 +52,5 @@ class Diffuse final : public BSDF {
 
 LP_EXPORT_PLUGIN(bsdf, "diffuse", lp::Diffuse,
                  "Lambertian diffuse reflection (front side only).\n"
-                 "- reflectance | diffuseReflectance (spectrum or texture, 0.5): albedo in [0, 1]")
+                 "- reflectance | diffuseReflectance (spectrum or texture, 0.5): albedo in [0, 1]\n"
+                 "- ensureEnergyConservation (boolean, true): scale a reflectance above 1 to 0.99 (with a warning)")

@@ -3,6 +3,7 @@
 // Sampling picks the nested BSDF with probability lum(opacity) (Rec. 709 luminance) and divides
 // each lobe's weight by its probability, so colour opacities stay unbiased.
 #include "core/bsdf/bsdf.h"
+#include "core/bsdf/energy.h"
 #include "core/plugin/plugin.h"
 #include "core/texture/texture.h"
 
@@ -16,8 +17,10 @@ class Mask final : public BSDF {
     if (nested.size() != 1) throw LoadError(props.location(), "mask needs exactly one nested BSDF");
     nested_ = std::dynamic_pointer_cast<const BSDF>(nested[0]);
     opacity_ = getTexture(props, "opacity", 0.5f);
-    if (opacity_->isConstant() && (opacity_->maximum() > 1.f || !isValidRadiance(opacity_->mean())))
-      props.fail("opacity", "\"opacity\" must lie in [0, 1]");
+    if (opacity_->isConstant() && !isValidRadiance(opacity_->mean()))
+      props.fail("opacity", "\"opacity\" must not be negative");
+    // Above 1 it is scaled below 1 with a warning (core/bsdf/energy.h), as Mitsuba 0.6 does.
+    opacity_ = ensureEnergyConservation(props, "opacity", opacity_);
     // The pass-through side is not one-sided even if the nested BSDF is.
     flags_ = nested_->flags() | BSDFFlag::Null | (opacity_->isConstant() ? 0u : uint32_t(BSDFFlag::SpatiallyVarying));
   }
@@ -77,4 +80,5 @@ LP_EXPORT_PLUGIN(bsdf, "mask", lp::Mask,
                  "Opacity mask: blends the nested BSDF with a transparent pass-through (Null) lobe.\n"
                  "- opacity (float, spectrum or texture, 0.5): weight of the nested BSDF (a colour); its luminance is the\n"
                  "  probability of sampling it, and 1 - opacity the weight of the pass-through lobe\n"
-                 "- (bsdf child): the BSDF of the opaque part")
+                 "- (bsdf child): the BSDF of the opaque part\n"
+                 "- ensureEnergyConservation (boolean, true): scale an opacity above 1 below 1 (with a warning)")

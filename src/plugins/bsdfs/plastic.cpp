@@ -12,6 +12,7 @@
 //             ("nonlinear": saturates colours as real plastic does). By default Mitsuba keeps the
 //             albedo linear in rho instead: rho / (1 - Fdr_int).
 #include "core/bsdf/bsdf.h"
+#include "core/bsdf/energy.h"
 #include "core/bsdf/fresnel.h"
 #include "core/bsdf/ior.h"
 #include "core/math/warp.h"
@@ -27,8 +28,10 @@ class Plastic final : public BSDF {
     const float intIOR = lookupIOR(props, "intIOR", "polypropylene");
     const float extIOR = lookupIOR(props, "extIOR", "air");
     eta_ = intIOR / extIOR;
-    specular_ = getTexture(props, "specularReflectance", 1.f);
-    diffuse_ = getTexture(props, "diffuseReflectance", 0.5f);
+    // Each reflectance is kept below 1 on its own, as Mitsuba 0.6 does (core/bsdf/energy.h).
+    specular_ =
+        ensureEnergyConservation(props, "specularReflectance", getTexture(props, "specularReflectance", 1.f));
+    diffuse_ = ensureEnergyConservation(props, "diffuseReflectance", getTexture(props, "diffuseReflectance", 0.5f));
     nonlinear_ = props.getBool("nonlinear", false);
     fdrInt_ = fresnelDiffuseReflectance(1.f / eta_);
     // Lobe choice by the textures' mean luminance, then weighted by the Fresnel term per hit.
@@ -107,4 +110,5 @@ LP_EXPORT_PLUGIN(bsdf, "plastic", lp::Plastic,
                  "- specularReflectance (spectrum or texture, 1): factor on the specular component\n"
                  "- diffuseReflectance (spectrum or texture, 0.5): albedo of the diffuse base\n"
                  "- nonlinear (boolean, false): account for the colour shift of internal scattering,\n"
-                 "  rho / (1 - rho Fdr); when false the albedo stays linear, rho / (1 - Fdr)")
+                 "  rho / (1 - rho Fdr); when false the albedo stays linear, rho / (1 - Fdr)\n"
+                 "- ensureEnergyConservation (boolean, true): scale a reflectance above 1 below 1 (with a warning)")

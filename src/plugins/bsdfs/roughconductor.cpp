@@ -6,6 +6,7 @@
 // core/bsdf/microfacet.h. Sampling draws the microfacet normal (visible normals by default) and
 // reflects wi about it; the density of wo is pdf(m) / (4 |wo.m|) (Walter et al. 2007, eq. 14).
 #include "core/bsdf/bsdf.h"
+#include "core/bsdf/energy.h"
 #include "core/bsdf/fresnel.h"
 #include "core/bsdf/ior.h"
 #include "core/bsdf/microfacet.h"
@@ -39,7 +40,8 @@ class RoughConductor final : public BSDF {
     if (!(extEta > 0.f)) props.fail("extEta", "\"extEta\" must be a positive index of refraction");
     eta_ = eta / extEta;
     k_ = k / extEta;
-    specularReflectance_ = getTexture(props, "specularReflectance", 1.f);
+    specularReflectance_ =
+        ensureEnergyConservation(props, "specularReflectance", getTexture(props, "specularReflectance", 1.f));
     const bool varying = !microfacet_.isConstant() || !specularReflectance_->isConstant();
     flags_ = BSDFFlag::GlossyReflection | BSDFFlag::FrontSideOnly | (varying ? uint32_t(BSDFFlag::SpatiallyVarying) : 0u);
   }
@@ -110,4 +112,5 @@ LP_EXPORT_PLUGIN(bsdf, "roughconductor", lp::RoughConductor,
                  "- eta, k (spectrum, from material): real and imaginary part of the conductor's IOR\n"
                  "- extEta (float or string, air): IOR of the surrounding dielectric\n"
                  "- specularReflectance (spectrum or texture, 1): factor on the reflection\n"
-                 "- sampleVisible (boolean, true): sample visible normals (not for phong)")
+                 "- sampleVisible (boolean, true): sample visible normals (not for phong)\n"
+                 "- ensureEnergyConservation (boolean, true): scale a specularReflectance above 1 below 1 (with a warning)")

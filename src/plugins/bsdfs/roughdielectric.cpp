@@ -23,6 +23,7 @@
 // normals, m is drawn from D cos with the roughness widened by (1.2 - 0.2 sqrt|cos_i|) [W07 sec.
 // 5.3], which tames the weights at grazing angles; pdf() uses the same widened distribution.
 #include "core/bsdf/bsdf.h"
+#include "core/bsdf/energy.h"
 #include "core/bsdf/fresnel.h"
 #include "core/bsdf/ior.h"
 #include "core/bsdf/microfacet.h"
@@ -45,8 +46,11 @@ class RoughDielectric final : public BSDF {
       props.fail(props.has("intIOR") ? "intIOR" : "extIOR",
                  "intIOR equals extIOR: the interface would be invisible (use a null or mask BSDF instead)");
     eta_ = intIOR / extIOR;
-    specularReflectance_ = getTexture(props, "specularReflectance", 1.f);
-    specularTransmittance_ = getTexture(props, "specularTransmittance", 1.f);
+    // Each factor is kept below 1 on its own, as Mitsuba 0.6 does (core/bsdf/energy.h).
+    specularReflectance_ =
+        ensureEnergyConservation(props, "specularReflectance", getTexture(props, "specularReflectance", 1.f));
+    specularTransmittance_ =
+        ensureEnergyConservation(props, "specularTransmittance", getTexture(props, "specularTransmittance", 1.f));
     const bool varying = !microfacet_.isConstant() || !specularReflectance_->isConstant() ||
                          !specularTransmittance_->isConstant();
     flags_ = BSDFFlag::GlossyReflection | BSDFFlag::GlossyTransmission |
@@ -177,4 +181,5 @@ LP_EXPORT_PLUGIN(bsdf, "roughdielectric", lp::RoughDielectric,
                  "- extIOR (float or string, air): exterior index of refraction\n"
                  "- specularReflectance (spectrum or texture, 1): factor on the reflection\n"
                  "- specularTransmittance (spectrum or texture, 1): factor on the transmission\n"
-                 "- sampleVisible (boolean, true): sample visible normals (not for phong)")
+                 "- sampleVisible (boolean, true): sample visible normals (not for phong)\n"
+                 "- ensureEnergyConservation (boolean, true): scale a reflectance or transmittance above 1 below 1 (with a warning)")

@@ -3,6 +3,7 @@
 // 0.6's `roughdiffuse`. M. Oren and S. K. Nayar, "Generalization of Lambert's Reflectance
 // Model", SIGGRAPH 1994.
 #include "core/bsdf/bsdf.h"
+#include "core/bsdf/energy.h"
 #include "core/math/warp.h"
 #include "core/plugin/plugin.h"
 #include "core/texture/texture.h"
@@ -14,7 +15,7 @@ class RoughDiffuse final : public BSDF {
  public:
   explicit RoughDiffuse(const Properties& props) {
     const std::string key = props.has("reflectance") ? "reflectance" : "diffuseReflectance";
-    reflectance_ = getTexture(props, key, 0.5f);
+    reflectance_ = ensureEnergyConservation(props, key, getTexture(props, key, 0.5f));
     alpha_ = getTexture(props, "alpha", 0.2f);
     useFastApprox_ = props.getBool("useFastApprox", false);
     if (alpha_->isConstant() && alpha_->mean().x < 0.f) props.fail("alpha", "\"alpha\" (roughness) must not be negative");
@@ -106,4 +107,5 @@ LP_EXPORT_PLUGIN(bsdf, "roughdiffuse", lp::RoughDiffuse,
                  "- reflectance | diffuseReflectance (spectrum or texture, 0.5): albedo\n"
                  "- alpha (float or texture, 0.2): RMS slope of the micro-geometry (sigma = alpha / sqrt(2))\n"
                  "- useFastApprox (boolean, false): the simpler qualitative model instead of the full one\n"
-                 "  with its inter-reflection term")
+                 "  with its inter-reflection term\n"
+                 "- ensureEnergyConservation (boolean, true): scale a reflectance above 1 to 0.99 (with a warning)")

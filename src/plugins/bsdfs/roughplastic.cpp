@@ -19,11 +19,11 @@
 //   p = (1 - T(cos_i)) w / ((1 - T(cos_i)) w + T(cos_i) (1 - w)),  w = lum(mean Rs) / (lum(mean Rs) + lum(mean Rd)),
 // else the cosine-weighted diffuse lobe; pdf() is the mixture of both densities.
 #include "core/bsdf/bsdf.h"
+#include "core/bsdf/energy.h"
 #include "core/bsdf/fresnel.h"
 #include "core/bsdf/ior.h"
 #include "core/bsdf/microfacet.h"
 #include "core/bsdf/rough_transmittance.h"
-#include "core/log.h"
 #include "core/math/warp.h"
 #include "core/plugin/plugin.h"
 #include "core/texture/texture.h"
@@ -45,13 +45,14 @@ class RoughPlastic final : public BSDF {
       props.fail(props.has("intIOR") ? "intIOR" : "extIOR", "intIOR and extIOR must differ");
     eta_ = intIOR / extIOR;
     nonlinear_ = props.getBool("nonlinear", false);
-    specularReflectance_ = getTexture(props, "specularReflectance", 1.f);
-    diffuseReflectance_ = getTexture(props, "diffuseReflectance", 0.5f);
-    specularScale_ = energyConservingScale(props, "specularReflectance", *specularReflectance_);
-    diffuseScale_ = energyConservingScale(props, "diffuseReflectance", *diffuseReflectance_);
+    // Each reflectance is kept below 1 on its own, as Mitsuba 0.6 does (core/bsdf/energy.h).
+    specularReflectance_ =
+        ensureEnergyConservation(props, "specularReflectance", getTexture(props, "specularReflectance", 1.f));
+    diffuseReflectance_ =
+        ensureEnergyConservation(props, "diffuseReflectance", getTexture(props, "diffuseReflectance", 0.5f));
 
-    const float sAvg = luminance(specularReflectance_->mean()) * specularScale_;
-    const float dAvg = luminance(diffuseReflectance_->mean()) * diffuseScale_;
+    const float sAvg = luminance(specularReflectance_->mean());
+    const float dAvg = luminance(diffuseReflectance_->mean());
     specularSamplingWeight_ = sAvg + dAvg > 0.f ? sAvg / (sAvg + dAvg) : 0.5f;
 
     // Roughness range for the transmittance tables: one node for a constant alpha.
@@ -70,7 +71,7 @@ class RoughPlastic final : public BSDF {
 
   Spectrum albedo(const SurfaceInteraction& si) const override {
     const float alpha = microfacet_.at(si).alphaU();
-    return diffuseReflectance_->eval(si) * (diffuseScale_ * external_->evalDiffuse(alpha));
+    return diffuseReflectance_->eval(si) * external_->evalDiffuse(alpha);
   }
 
   std::string toString() const override {
@@ -95,10 +96,10 @@ class RoughPlastic final : public BSDF {
     if (D > 0.f) {
       const float F = fresnelDielectric(glm::dot(wi, h), eta_);
       const float G = distr.G(wi, wo, h);
-      result += specularReflectance_->eval(si) * (specularScale_ * F * D * G / (4.f * wi.z * wo.z));
+      result += specularReflectance_->eval(si) * (F * D * G / (4.f * wi.z * wo.z));
     }
 
-    Spectrum diffuse = diffuseReflectance_->eval(si) * diffuseScale_;
+    Spectrum diffuse = diffuseReflectance_->eval(si);
     const float Fdr = 1.f - internal_->evalDiffuse(alpha);
     if (nonlinear_) diffuse /= Spectrum(1.f) - diffuse * Fdr;
     else diffuse /= 1.f - Fdr;
@@ -146,21 +147,10 @@ class RoughPlastic final : public BSDF {
     return pSpec + pDiff > 0.f ? pSpec / (pSpec + pDiff) : 1.f;
   }
 
-  // Mitsuba 0.6 scales a reflectance whose maximum exceeds 1 down to 1, with a warning (its
-  // ensureEnergyConservation), instead of refusing the scene.
-  static float energyConservingScale(const Properties& props, const std::string& key, const Texture& t) {
-    const float peak = t.maximum();
-    if (!(peak > 1.f)) return 1.f;
-    logWarning(props.location(key), "\"" + key + "\" exceeds 1 and would create energy; it is scaled by 1/" +
-                                        std::to_string(peak));
-    return 1.f / peak;
-  }
-
   MicrofacetSettings microfacet_;
   float eta_ = 1.49f;  // intIOR / extIOR
   bool nonlinear_ = false;
   TexturePtr specularReflectance_, diffuseReflectance_;
-  float specularScale_ = 1.f, diffuseScale_ = 1.f;
   float specularSamplingWeight_ = 0.5f;
   std::shared_ptr<const RoughTransmittanceTable> external_, internal_;
 };
@@ -177,4 +167,5 @@ LP_EXPORT_PLUGIN(bsdf, "roughplastic", lp::RoughPlastic,
                  "- specularReflectance (spectrum or texture, 1): factor on the specular reflection\n"
                  "- diffuseReflectance (spectrum or texture, 0.5): albedo of the diffuse base\n"
                  "- nonlinear (boolean, false): account for colour shifts from internal scattering\n"
-                 "- sampleVisible (boolean, true): sample visible normals (not for phong)")
+                 "- sampleVisible (boolean, true): sample visible normals (not for phong)\n"
+                 "- ensureEnergyConservation (boolean, true): scale a reflectance above 1 below 1 (with a warning)")

@@ -2,6 +2,7 @@
 // summed in closed form, and transmitted light leaves in its original direction.
 // Parameters as Mitsuba 0.6's `thindielectric`.
 #include "core/bsdf/bsdf.h"
+#include "core/bsdf/energy.h"
 #include "core/bsdf/fresnel.h"
 #include "core/bsdf/ior.h"
 #include "core/plugin/plugin.h"
@@ -16,8 +17,11 @@ class ThinDielectric final : public BSDF {
     const float intIOR = lookupIOR(props, "intIOR", "bk7");
     const float extIOR = lookupIOR(props, "extIOR", "air");
     eta_ = intIOR / extIOR;
-    reflectance_ = getTexture(props, "specularReflectance", 1.f);
-    transmittance_ = getTexture(props, "specularTransmittance", 1.f);
+    // Each factor is kept below 1 on its own, as Mitsuba 0.6 does (core/bsdf/energy.h).
+    reflectance_ =
+        ensureEnergyConservation(props, "specularReflectance", getTexture(props, "specularReflectance", 1.f));
+    transmittance_ =
+        ensureEnergyConservation(props, "specularTransmittance", getTexture(props, "specularTransmittance", 1.f));
     const bool reflects = !(reflectance_->isConstant() && reflectance_->maximum() == 0.f);
     const bool transmits = !(transmittance_->isConstant() && transmittance_->maximum() == 0.f);
     // The transmitted direction is unchanged, but the light is attenuated, so the lobe is a delta
@@ -85,4 +89,5 @@ LP_EXPORT_PLUGIN(bsdf, "thindielectric", lp::ThinDielectric,
                  "- intIOR (float or material name, \"bk7\"): interior index of refraction\n"
                  "- extIOR (float or material name, \"air\"): exterior index of refraction\n"
                  "- specularReflectance (spectrum or texture, 1): factor on the reflected component\n"
-                 "- specularTransmittance (spectrum or texture, 1): factor on the transmitted component")
+                 "- specularTransmittance (spectrum or texture, 1): factor on the transmitted component\n"
+                 "- ensureEnergyConservation (boolean, true): scale a reflectance or transmittance above 1 below 1 (with a warning)")

@@ -8,4 +8,5 @@ lp_add_test(stat_bsdf_smooth LABELS stat TIMEOUT 300 SOURCES
   test_diffuse.cpp
   test_delta.cpp
   test_plastic_roughdiffuse.cpp
-  test_mask_bumpmap.cpp)
+  test_mask_bumpmap.cpp
+  test_energy_conservation.cpp)
