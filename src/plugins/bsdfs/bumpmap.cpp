@@ -95,7 +95,8 @@ Frame BumpMap::perturbedFrame(const SurfaceInteraction& si) const {
   auto heightAt = [&](float du, float dv) {
     shifted.uv = si.uv + Point2(du, dv);
     shifted.p = si.p + du * si.dpdu + dv * si.dpdv;
-    return height_->evalFloat(shifted);
+    // A colour height map acts through its luminance (Rec. 709), as in Mitsuba 0.6.
+    return luminance(height_->eval(shifted));
   };
   const float dHdu = (heightAt(h, 0.f) - heightAt(-h, 0.f)) / (2.f * h);
   const float dHdv = (heightAt(0.f, h) - heightAt(0.f, -h)) / (2.f * h);
@@ -129,5 +130,5 @@ Frame BumpMap::perturbedFrame(const SurfaceInteraction& si) const {
 LP_EXPORT_PLUGIN(bsdf, "bumpmap", lp::BumpMap,
                  "Bump mapping: tilts the shading frame by the gradient of a height texture.\n"
                  "- (texture child): the height (displacement along the normal, in scene units per uv unit);\n"
-                 "  the mean of its channels is used\n"
+                 "  its luminance is used\n"
                  "- (bsdf child): the BSDF evaluated in the tilted frame")

@@ -146,6 +146,37 @@ TEST(BumpMap, TiltsTheFrameByTheHeightGradient) {
   EXPECT_NEAR(flat->eval(si, wi, hidden, TransportMode::Radiance).x, 0.6f * InvPi, 1e-6f);
 }
 
+// Height = slope * u in one colour channel only: the gradient is the luminance's (Rec. 709, as
+// Mitsuba 0.6), not the channel mean's.
+class RedRampTexture final : public Texture {
+ public:
+  explicit RedRampTexture(float slope) : slope_(slope) {}
+  Spectrum eval(const SurfaceInteraction& si) const override { return Spectrum(slope_ * si.uv.x, 0.f, 0.f); }
+  Spectrum mean() const override { return Spectrum(0.5f * slope_, 0.f, 0.f); }
+  float maximum() const override { return slope_; }
+  std::string toString() const override { return "red ramp"; }
+
+ private:
+  float slope_;
+};
+
+TEST(BumpMap, ColourHeightActsThroughItsLuminance) {
+  const float slope = 2.f;
+  Properties p;
+  p.addChild(std::make_shared<RedRampTexture>(slope));
+  p.addChild(diffuse(0.6f));
+  auto b = makeBSDF("bumpmap", p);
+  const SurfaceInteraction si = makeTestInteraction(Point2(0.3f, 0.4f));
+  const float lumSlope = luminance(Spectrum(slope, 0.f, 0.f));  // 0.425, the mean would give 0.667
+  const Vec3 nBumped = glm::normalize(Vec3(-lumSlope, 0.f, 1.f));
+  const Vec3 wi(0.f, 0.f, 1.f);
+  for (float x : {-0.9f, -0.5f, 0.3f}) {
+    const Vec3 wo = glm::normalize(Vec3(x, 0.1f, 0.4f));
+    EXPECT_NEAR(b->eval(si, wi, wo, TransportMode::Radiance).x,
+                0.6f * InvPi * std::max(0.f, glm::dot(wo, nBumped)) / wo.z, 1e-5f) << x;
+  }
+}
+
 TEST(BumpMap, ChiSquareAndWeights) {
   Properties rd;
   rd.setFloat("alpha", 0.5);
