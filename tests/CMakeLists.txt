@@ -1,5 +1,6 @@
-# lp_add_test(<name> LABELS <labels...> SOURCES <files...>): one GoogleTest executable; each
-# TEST becomes a ctest case carrying the labels (unit, stat, regression, slow).
+# lp_add_test(<name> LABELS <label> SOURCES <files...>): one GoogleTest executable; each TEST
+# becomes a ctest case with ONE label: unit, stat, regression, or slow (long regression renders).
+# (gtest_discover_tests cannot pass a list-valued property through.)
 include(GoogleTest)
 function(lp_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "LABELS;SOURCES" ${ARGN})

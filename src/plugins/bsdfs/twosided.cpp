@@ -1,6 +1,7 @@
 // Makes a one-sided BSDF two-sided: on the back side, both directions are mirrored through the
 // surface and the nested BSDF (or a second one for the back) is evaluated there.
 #include "core/bsdf/bsdf.h"
+#include "core/bsdf/energy.h"
 #include "core/plugin/plugin.h"
 
 namespace lp {
@@ -9,6 +10,7 @@ namespace {
 class TwoSided final : public BSDF {
  public:
   explicit TwoSided(const Properties& props) {
+    readEnsureEnergyConservation(props);  // accepted as in Mitsuba; twosided has nothing to scale
     auto nested = props.children(ObjectKind::BSDF);
     if (nested.empty() || nested.size() > 2)
       throw LoadError(props.location(), "twosided needs one nested BSDF (or two: front and back)");

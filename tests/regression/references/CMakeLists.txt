@@ -1,3 +1,3 @@
 # Renders of every shared bench scene against Mitsuba 0.6's independent references
 # (../shared/references), one ctest per (integrator, scene).
-lp_add_test(test_references LABELS "regression;slow" TIMEOUT 1800 SOURCES reference_test.cpp)
+lp_add_test(test_references LABELS slow TIMEOUT 1800 SOURCES reference_test.cpp)
