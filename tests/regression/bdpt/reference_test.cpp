@@ -41,6 +41,12 @@ std::vector<Reference> readRefs() {
 // (ratio 1.72 with means within 0.3%); at 256 spp it is stable (ratio 0.56, means within 0.07%).
 uint32_t sppFor(const Reference& r) { return r.key == "veach-mis" ? std::max(r.spp, 256u) : r.spp; }
 
+// The project exempts living-room-2 from the bound: the Mitsuba reference is too bright at the
+// double-layer mask blinds because of Mitsuba's ray epsilons (the evidence is written down in
+// tests/regression/references/reference_test.cpp). bdpt matches lightpath's path there (mean
+// 0.9712 vs 0.9717 of the reference, equal excess RMSE), so only the numbers are printed.
+bool exempt(const std::string& key) { return key == "living-room-2"; }
+
 void checkReference(const std::string& key) {
   LP_REQUIRE_SHARED();
   Reference ref;
@@ -58,6 +64,10 @@ void checkReference(const std::string& key) {
   BiasTestInputs in{{a1, key + " seed 1"}, {a2, key + " seed 2"}, {r, ref.file}, {ra, "halfA"}, {rb, "halfB"}};
   const BiasTestResult result = runBiasTest(in);
   std::cout << "[bias] " << key << " bdpt " << spp << " spp: " << result.report << "\n";
+  if (exempt(key)) {
+    std::cout << "[bias] " << key << ": exempt from the bound (Mitsuba reference artefact), ratio " << result.ratio << "\n";
+    return;
+  }
   if (ref.strict) EXPECT_TRUE(result.pass) << result.report;
   BiasTestOptions scaled;
   scaled.scale = 1.02;
