@@ -3,8 +3,8 @@
      wall, green right wall, two white boxes, a small light under the ceiling), written for this
      project as unit primitives. Parameters: integrator, spp, maxDepth, width, height. -->
 <scene version="0.6.0">
-	<default name="integrator" value="path"/>
-	<default name="spp" value="256"/>
+	<default name="integrator" value="bdpt"/>
+	<default name="spp" value="128"/>
 	<default name="maxDepth" value="-1"/>
 	<default name="width" value="256"/>
 	<default name="height" value="256"/>
