@@ -7,6 +7,7 @@
 // a few pixels and the variance estimate from two renders would be unstable.
 #include "common/render.h"
 #include "core/plugin/plugin.h"
+#include <algorithm>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
@@ -63,14 +64,40 @@ const char* exemption(const std::string& key) {
   return nullptr;
 }
 
-// Open discrepancies: failing cases whose cause is not found yet. They are reported as skipped
-// (with their numbers), never as passed. veach-bidir with bdpt: darker than the reference only
-// around the small tilted lamp (Mesh008 and its cap Mesh004 with the emitter inside); path shows
-// the same excess error but its noise at 256 spp hides it from the test.
+// Pixel rectangles where a reference is known to be wrong, blanked (set to zero) in all five
+// images before the test, so the rest of the image is still held to the strict bound.
+// veach-bidir, the small tilted lamp (x 192..223, y 88..119): Mitsuba 0.6's BDPT leaks light
+// through the lamp's zero-thickness wall in its light-tracing (t = 1) connections, whose
+// visibility rays stop (1 - 1e-3) of the way, i.e. 19 mm short of an interior vertex 19 m from the
+// camera. Counting, per pixel, the camera rays that cross the wall within that last 0.1% and
+// adding the lamp's interior radiance predicts the reference (10.80 vs 10.81 at pixel 208,100;
+// 10.33 vs 10.38 at 209,102); lightpath and Bitterli's Tungsten render agree there (0.37 vs 0.39)
+// and show no rim.
+struct Mask {
+  int x0, y0, x1, y1;  // half-open
+};
+std::vector<Mask> knownReferenceDefects(const std::string& key) {
+  if (key == "veach-bidir") return {{192, 88, 224, 120}};
+  return {};
+}
+// Failing cases whose cause is not established: reported as skipped with their numbers, never
+// as passed. bdpt on veach-bidir still fails with the lamp blanked (ratio ~5, means within
+// 0.5%): the remaining excess sits in a few pixels of the glass egg's highlight of that lamp
+// (148..149, 145..146: reference 25-36 in both halves, ours 0.2-5.6), plausibly the reflection of
+// the same leak, not shown yet. path passes here only because its noise is larger.
 const char* openDiscrepancy(const RefCase& c) {
   if (c.integrator == "bdpt" && c.key == "veach-bidir")
-    return "open discrepancy around the small tilted lamp, shared by path and bdpt (see docs/bdpt.md)";
+    return "open: the glass egg's highlight of the small lamp differs (see the comment above)";
   return nullptr;
+}
+
+lp::Image blanked(const lp::Image& img, const std::vector<Mask>& masks) {
+  lp::Image out = img;
+  for (const Mask& m : masks)
+    for (int y = m.y0; y < std::min(m.y1, out.height); ++y)
+      for (int x = m.x0; x < std::min(m.x1, out.width); ++x)
+        for (int ch = 0; ch < out.channels; ++ch) out.at(x, y, ch) = 0.f;
+  return out;
 }
 
 class ReferenceTest : public ::testing::TestWithParam<RefCase> {};
@@ -91,7 +118,13 @@ TEST_P(ReferenceTest, BiasTestAgainstMitsuba) {
   const lp::RenderResult a = lptest::renderScene(r);
   r.seed = 2;
   const lp::RenderResult b = lptest::renderScene(r);
-  const lp::BiasTestResult result = lptest::biasTest(a.image, b.image, ref);
+  lp::BiasTestResult result = lptest::biasTest(a.image, b.image, ref);
+  if (const auto masks = knownReferenceDefects(c.key); !masks.empty()) {
+    std::cout << c << " over the whole image: " << result.report << "\n";
+    const lptest::Reference maskedRef{blanked(ref.full, masks), blanked(ref.halfA, masks), blanked(ref.halfB, masks)};
+    result = lptest::biasTest(blanked(a.image, masks), blanked(b.image, masks), maskedRef);
+    std::cout << c << " without the reference's known defect (" << masks.size() << " rectangle(s) blanked):\n";
+  }
   std::cout << c << " at " << c.spp << " spp (" << a.seconds << " s + " << b.seconds << " s, invalid samples "
             << a.counters.invalidSamples + b.counters.invalidSamples << "): " << result.report << "\n";
   EXPECT_EQ(result.nonFiniteValues, 0u);
