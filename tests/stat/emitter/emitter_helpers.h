@@ -1,6 +1,7 @@
 // Helpers for the emitter tests: emitters built through the registry, chi-square samplers for
 // sampleDirect() and sampleRay(), and the consistency checks every emitter must pass.
 #pragma once
+#include "common/scratch.h"
 #include "core/emitter/emitter.h"
 #include "core/math/rng.h"
 #include "core/plugin/plugin.h"
@@ -35,22 +36,7 @@ inline std::shared_ptr<lp::Emitter> makeEmitter(const std::string& name, const l
 }
 
 // A fresh folder per test process, removed again when the process exits.
-inline std::string scratchDir() {
-  struct Folder {
-    std::string path;
-    Folder() {
-      const auto p = std::filesystem::temp_directory_path() / ("lp_emitter_test_" + std::to_string(::getpid()));
-      std::filesystem::create_directories(p);
-      path = p.string();
-    }
-    ~Folder() {
-      std::error_code ec;
-      std::filesystem::remove_all(path, ec);
-    }
-  };
-  static const Folder folder;
-  return folder.path;
-}
+inline std::string scratchDir() { return lptest::processScratchDir("emitter"); }
 
 // sampleDirect() directions seen from `ref` against pdfDirect().
 inline DirectionSampler directSampler(const lp::Emitter& e, const lp::Point3& ref) {

@@ -1,6 +1,7 @@
 // Helpers of the image tests: a scratch folder per test and synthetic images.
 #pragma once
 #include "core/image/image.h"
+#include "common/scratch.h"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <cstdint>
@@ -13,27 +14,9 @@
 
 namespace imagetest {
 
-// An empty folder named after the running test, removed when the test ends.
-struct ScratchDir {
-  std::filesystem::path path;
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = std::filesystem::temp_directory_path() /
-           ("lightpath-image-" + std::to_string(::getpid()) + "-" + info->test_suite_name() + "-" + info->name());
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  // Names of everything in the folder (to check that no temporary file is left).
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(path)) names.push_back(entry.path().filename().string());
-    return names;
-  }
+// A per-test scratch folder (tests/common/scratch.h).
+struct ScratchDir : lptest::ScratchDir {
+  ScratchDir() : lptest::ScratchDir("image") {}
 };
 
 inline std::vector<uint8_t> fileBytes(const std::string& path) {

@@ -5,6 +5,7 @@
 #include "core/plugin/plugin.h"
 #include "core/properties.h"
 #include "core/shape/shape.h"
+#include "common/scratch.h"
 #include <gtest/gtest.h>
 #include <zlib.h>
 #include <cstring>
@@ -16,26 +17,9 @@
 
 namespace meshtest {
 
-// An empty folder named after the running test, removed when the test ends.
-struct ScratchDir {
-  std::filesystem::path path;
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = std::filesystem::temp_directory_path() /
-           ("lightpath-mesh-" + std::to_string(::getpid()) + "-" + info->test_suite_name() + "-" + info->name());
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::string write(const std::string& name, const std::string& bytes) const {
-    std::ofstream out(file(name), std::ios::binary);
-    out.write(bytes.data(), std::streamsize(bytes.size()));
-    return file(name);
-  }
+// A per-test scratch folder (tests/common/scratch.h).
+struct ScratchDir : lptest::ScratchDir {
+  ScratchDir() : lptest::ScratchDir("mesh") {}
 };
 
 inline std::string readBytes(const std::string& path) {

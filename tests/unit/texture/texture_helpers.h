@@ -1,6 +1,7 @@
 // Helpers for the texture tests: a scratch folder, textures built through the registry, and
 // interactions at a given uv.
 #pragma once
+#include "common/scratch.h"
 #include "core/image/image.h"
 #include "core/plugin/plugin.h"
 #include "core/texture/texture.h"
@@ -12,22 +13,7 @@
 namespace lptest {
 
 // A fresh folder per test process, removed again when the process exits.
-inline std::string scratchDir() {
-  struct Folder {
-    std::string path;
-    Folder() {
-      const auto p = std::filesystem::temp_directory_path() / ("lp_texture_test_" + std::to_string(::getpid()));
-      std::filesystem::create_directories(p);
-      path = p.string();
-    }
-    ~Folder() {
-      std::error_code ec;
-      std::filesystem::remove_all(path, ec);
-    }
-  };
-  static const Folder folder;
-  return folder.path;
-}
+inline std::string scratchDir() { return lptest::processScratchDir("texture"); }
 
 inline std::shared_ptr<const lp::Texture> makeTexture(const std::string& name, const lp::Properties& props) {
   auto obj = lp::PluginRegistry::instance().create(lp::ObjectKind::Texture, name, props);
