@@ -5,6 +5,7 @@
 #include "core/bsdf/fresnel.h"
 #include "core/bsdf/ior.h"
 #include "core/plugin/plugin.h"
+#include "core/bsdf/specular_factors.h"
 #include "core/texture/texture.h"
 
 namespace lp {
@@ -16,14 +17,10 @@ class Dielectric final : public BSDF {
     const float intIOR = lookupIOR(props, "intIOR", "bk7");
     const float extIOR = lookupIOR(props, "extIOR", "air");
     eta_ = intIOR / extIOR;
-    // Each factor is kept below 1 on its own, as Mitsuba 0.6 does (core/bsdf/energy.h).
-    reflectance_ =
-        ensureEnergyConservation(props, "specularReflectance", getTexture(props, "specularReflectance", 1.f));
-    transmittance_ =
-        ensureEnergyConservation(props, "specularTransmittance", getTexture(props, "specularTransmittance", 1.f));
-    // A lobe whose weight is constant zero is left out of the flags, so integrators can skip it.
-    const bool reflects = !(reflectance_->isConstant() && reflectance_->maximum() == 0.f);
-    const bool transmits = !(transmittance_->isConstant() && transmittance_->maximum() == 0.f);
+    const SpecularFactors factors = readSpecularFactors(props);
+    reflectance_ = factors.reflectance;
+    transmittance_ = factors.transmittance;
+    const bool reflects = factors.reflects, transmits = factors.transmits;
     // An index-matched boundary (eta = 1) neither reflects nor bends light: a Null lobe.
     indexMatched_ = eta_ == 1.f;
     transmitLobe_ = indexMatched_ ? uint32_t(BSDFFlag::Null) : uint32_t(BSDFFlag::DeltaTransmission);

@@ -6,6 +6,7 @@
 #include "core/bsdf/fresnel.h"
 #include "core/bsdf/ior.h"
 #include "core/plugin/plugin.h"
+#include "core/bsdf/specular_factors.h"
 #include "core/texture/texture.h"
 
 namespace lp {
@@ -17,13 +18,10 @@ class ThinDielectric final : public BSDF {
     const float intIOR = lookupIOR(props, "intIOR", "bk7");
     const float extIOR = lookupIOR(props, "extIOR", "air");
     eta_ = intIOR / extIOR;
-    // Each factor is kept below 1 on its own, as Mitsuba 0.6 does (core/bsdf/energy.h).
-    reflectance_ =
-        ensureEnergyConservation(props, "specularReflectance", getTexture(props, "specularReflectance", 1.f));
-    transmittance_ =
-        ensureEnergyConservation(props, "specularTransmittance", getTexture(props, "specularTransmittance", 1.f));
-    const bool reflects = !(reflectance_->isConstant() && reflectance_->maximum() == 0.f);
-    const bool transmits = !(transmittance_->isConstant() && transmittance_->maximum() == 0.f);
+    const SpecularFactors factors = readSpecularFactors(props);
+    reflectance_ = factors.reflectance;
+    transmittance_ = factors.transmittance;
+    const bool reflects = factors.reflects, transmits = factors.transmits;
     // The transmitted direction is unchanged, but the light is attenuated, so the lobe is a delta
     // transmission rather than a Null (pass-through) lobe.
     flags_ = (reflects ? uint32_t(BSDFFlag::DeltaReflection) : 0u) |
