@@ -80,15 +80,26 @@ std::vector<Mask> knownReferenceDefects(const std::string& key) {
   if (key == "veach-bidir") return {{192, 88, 224, 120}};
   return {};
 }
-// Failing cases whose cause is not established: reported as skipped with their numbers, never
-// as passed. bdpt on veach-bidir still fails with the lamp blanked (ratio ~5, means within
-// 0.5%): the remaining excess sits in a few pixels of the glass egg's highlight of that lamp
-// (148..149, 145..146: reference 25-36 in both halves, ours 0.2-5.6), plausibly the reflection of
-// the same leak, not shown yet. path passes here only because its noise is larger.
-const char* openDiscrepancy(const RefCase& c) {
-  if (c.integrator == "bdpt" && c.key == "veach-bidir")
-    return "open: the glass egg's highlight of the small lamp differs (see the comment above)";
-  return nullptr;
+// 4x4 blocks that no two renders at test spp can estimate, blanked like the defects above and
+// checked instead by their own test (highlight_test.cpp). veach-bidir, block (148..151,
+// 144..147): the glass egg's mirror image of the small lamp (radiance 12048) covers 5% of pixel
+// 148,146; a camera path reaches the lamp there with probability 0.3% per sample (the Fresnel
+// reflection, F ~ 0.06, is chosen in proportion to F) and then carries 12048 / spp, and only the
+// s = 0 strategy can make this path (the egg is a delta vertex), so bdpt is no better than path.
+// This block then holds 80-96% of the numerator and 90% of sigma_ref^2 of the whole image: with
+// p = 0.3% the two renders see no hit at all with probability (1 - p)^(2 spp) (68% at 64 spp,
+// 21% at 256), and the ratio becomes ~4.7 without any bias (bdpt seeds 3/4 and 5/6 at 256 spp:
+// 4.69 and 4.78; seeds 1/2: 0.53). highlight_test.cpp shows that the pixel's mean equals a
+// deterministic quadrature of that path (37.2) within 4 standard errors; Mitsuba's reference
+// has 30.7 there (halves 24.9 and 36.5), Tungsten 32.2.
+std::vector<Mask> unsampledHighlights(const std::string& key) {
+  if (key == "veach-bidir") return {{148, 144, 152, 148}};
+  return {};
+}
+std::vector<Mask> blankedRegions(const std::string& key) {
+  std::vector<Mask> masks = knownReferenceDefects(key);
+  for (const Mask& m : unsampledHighlights(key)) masks.push_back(m);
+  return masks;
 }
 
 lp::Image blanked(const lp::Image& img, const std::vector<Mask>& masks) {
@@ -119,11 +130,12 @@ TEST_P(ReferenceTest, BiasTestAgainstMitsuba) {
   r.seed = 2;
   const lp::RenderResult b = lptest::renderScene(r);
   lp::BiasTestResult result = lptest::biasTest(a.image, b.image, ref);
-  if (const auto masks = knownReferenceDefects(c.key); !masks.empty()) {
+  if (const auto masks = blankedRegions(c.key); !masks.empty()) {
     std::cout << c << " over the whole image: " << result.report << "\n";
     const lptest::Reference maskedRef{blanked(ref.full, masks), blanked(ref.halfA, masks), blanked(ref.halfB, masks)};
     result = lptest::biasTest(blanked(a.image, masks), blanked(b.image, masks), maskedRef);
-    std::cout << c << " without the reference's known defect (" << masks.size() << " rectangle(s) blanked):\n";
+    std::cout << c << " without the reference's known defect and the unsampled highlight (" << masks.size()
+              << " rectangle(s) blanked):\n";
   }
   std::cout << c << " at " << c.spp << " spp (" << a.seconds << " s + " << b.seconds << " s, invalid samples "
             << a.counters.invalidSamples + b.counters.invalidSamples << "): " << result.report << "\n";
@@ -133,7 +145,7 @@ TEST_P(ReferenceTest, BiasTestAgainstMitsuba) {
               << result.meanRatio[0] << " " << result.meanRatio[1] << " " << result.meanRatio[2] << "\n";
     return;
   }
-  if (const char* why = exemption(c.key) ? exemption(c.key) : openDiscrepancy(c)) {
+  if (const char* why = exemption(c.key)) {
     std::cout << c << ": ratio " << result.ratio << ", mean ratios " << result.meanRatio[0] << " "
               << result.meanRatio[1] << " " << result.meanRatio[2] << (result.pass ? " (passes)" : " (fails)") << "\n";
     GTEST_SKIP() << why << "; measured ratio " << result.ratio;
@@ -153,7 +165,7 @@ std::vector<RefCase> cases() {
     const bool path = integrator == "path";
     out.push_back({integrator, "cornell-box", 64});
     out.push_back({integrator, "veach-mis", 256});  // at 64 spp the variance estimate is unstable (bdpt: ratio 1.72, means within 0.3%)
-    out.push_back({integrator, "veach-bidir", path ? 256u : 64u});
+    out.push_back({integrator, "veach-bidir", 256});  // bdpt at 64 spp, blanked as below: 1.10 and 1.16 (seeds 1/2, 3/4)
     out.push_back({integrator, "veach-ajar", path ? 256u : 64u});
     out.push_back({integrator, "living-room-2", 64});
     out.push_back({integrator, "dining-room-arealight", 64});
