@@ -2,10 +2,12 @@
 // adding up to the image, the inner-path mode, and determinism across thread counts.
 // (Agreement with `path` on the project's Cornell box: path_agreement_test.cpp, label slow.)
 #include "common/paths.h"
+#include "common/scratch.h"
 #include "render_helpers.h"
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <tbb/global_control.h>
 
 using namespace lp;
@@ -52,24 +54,65 @@ TEST(BdptIntegrator, FurnaceGivesItsExactValueWithEveryOption) {
   for (const std::string& params : variants) {
     auto scene = load(furnace(), {{"integrator", "bdpt"}, {"width", "24"}, {"height", "24"}}, params);
     ASSERT_TRUE(scene);
-    const Image img = bdpttest::render(*scene, 32, 1);
+    const Image img = bdpttest::render(*scene, 128, 1);
     double mean = 0, err = 0;
     bdpttest::meanAndError(img, 1, mean, err);
     // Five standard errors: a 1-in-a-million miss for an unbiased estimator.
     EXPECT_NEAR(mean, 2.0, 5.0 * err) << "bdpt " << params << ": mean " << mean << " +- " << err;
-    EXPECT_LT(err, 0.01) << params;  // so that the check above has teeth (a 1% bias fails it)
+    EXPECT_LT(5.0 * err, 0.02) << params;  // so that the check above has teeth: a 1% bias (0.02) fails it
   }
+}
+
+// With a crop window only the crop's pixels trace light subpaths, so the light image is scaled by
+// film area / crop area (bdpt.cpp); the furnace must still give 2 in the crop, and light tracing
+// alone (the unweighted t = 1 images) must still see the emission seen directly (Le = 1, s = 1)
+// and after one bounce (albedo Le = 0.5, s = 2). Without the scale these would be 8.5x too small.
+TEST(BdptIntegrator, FurnaceWithCropWindowGivesItsExactValue) {
+  lptest::ScratchDir dir("bdpt-crop");
+  std::ifstream in(furnace());
+  std::stringstream xml;
+  xml << in.rdbuf();
+  std::string text = xml.str();
+  const std::string anchor = R"(<integer name="height" value="$height"/>)";
+  const size_t at = text.find(anchor);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + anchor.size(), R"(<integer name="cropOffsetX" value="9"/><integer name="cropOffsetY" value="4"/>)"
+                                  R"(<integer name="cropWidth" value="12"/><integer name="cropHeight" value="10"/>)");
+  const std::string path = (dir.path / "furnace-crop.xml").string();
+  std::ofstream(path) << text;
+  auto scene = load(path, {{"integrator", "bdpt"}}, R"(<boolean name="strategies" value="true"/>)");
+  ASSERT_TRUE(scene);
+  const uint32_t spp = 2048;
+  const Image img = bdpttest::render(*scene, spp, 2);
+  ASSERT_EQ(img.width, 12);
+  ASSERT_EQ(img.height, 10);
+  double mean = 0, err = 0;
+  bdpttest::meanAndError(img, 1, mean, err);
+  EXPECT_NEAR(mean, 2.0, 5.0 * err) << mean << " +- " << err;
+  EXPECT_LT(5.0 * err, 0.02);
+  int checked = 0;
+  for (const auto& [name, strategyImage] : scene->integrator().extraImages(spp)) {
+    const double expected = name == "s1-t1-unweighted" ? 1.0 : name == "s2-t1-unweighted" ? 0.5 : 0.0;
+    if (expected == 0.0) continue;
+    double m = 0, e = 0;
+    bdpttest::meanAndError(strategyImage, 1, m, e);
+    std::cout << name << " in the crop: " << m << " +- " << e << " (expected " << expected << ")\n";
+    EXPECT_NEAR(m, expected, 5.0 * e) << name;
+    EXPECT_LT(5.0 * e, 0.1 * expected) << name;  // a 10% error would be seen
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
 }
 
 TEST(BdptIntegrator, FurnaceWithMaxDepthMatchesTheTruncatedSeries) {
   // maxDepth = 3: emission seen directly plus two bounces, Le (1 + a + a^2) = 1.75.
   auto scene = load(furnace(), {{"integrator", "bdpt"}, {"width", "24"}, {"height", "24"}, {"maxDepth", "3"}}, "");
   ASSERT_TRUE(scene);
-  const Image img = bdpttest::render(*scene, 32, 3);
+  const Image img = bdpttest::render(*scene, 128, 3);
   double mean = 0, err = 0;
   bdpttest::meanAndError(img, 0, mean, err);
   EXPECT_NEAR(mean, 1.75, 5.0 * err) << mean << " +- " << err;
-  EXPECT_LT(err, 0.01);
+  EXPECT_LT(5.0 * err, 0.0175);  // a 1% bias would fail the check above
 }
 
 TEST(BdptIntegrator, StrategyImagesAddUpToTheImage) {

@@ -36,7 +36,11 @@ void BidirectionalPathTracer::renderSample(const Scene& scene, const Vec2i& pixe
       if (splat) sink.splat(where, weighted * splatScale_);
       else L += weighted;
     }
-    if (images_.enabled()) images_.add(s, t, where, keep ? weighted : Spectrum(0.f), value);
+    if (images_.enabled()) {
+      // Light-tracing samples carry the crop's light-path density in the debug images too.
+      const float scale = splat ? splatScale_ : 1.f;
+      images_.add(s, t, where, keep ? weighted * scale : Spectrum(0.f), value * scale);
+    }
   };
 
   for (int t = 2; t <= nz; ++t) {
