@@ -1,12 +1,13 @@
-// veach-bidir's glass egg mirrors the small lamp (radiance 12048) into pixel 148,146. Only the
-// s = 0 strategy makes that path (camera -> delta reflection -> lamp), with probability ~0.3% per
-// sample, so two renders at test spp cannot estimate that 4x4 block and the image-wide bias test
-// blanks it (reference_test.cpp, unsampledHighlights). Its value is checked here instead:
-// a deterministic quadrature of the path over the pixel against path's and bdpt's Monte Carlo
-// means of many samples of that one pixel. maxDepth 2 leaves this the only path either
+// veach-bidir's glass egg mirrors the small lamp (radiance 12048) into pixels 148,146 and 149,146.
+// Only the s = 0 strategy makes that path (camera -> delta reflection -> lamp), with probability
+// 0.3% and 0.045% per sample, so two renders at test spp cannot estimate these pixels and the
+// image-wide bias test blanks them (reference_test.cpp, unsampledHighlights). Their value is
+// checked here instead: a deterministic quadrature of the path over each pixel against path's and
+// bdpt's Monte Carlo means of many samples of that one pixel. maxDepth 2 leaves this the only path either
 // integrator can make there (the pixel sees nothing but glass), so the two must agree with the
-// quadrature within 4 standard errors (1.8% each at 1e6 samples). bdpt's camera subpath uses the
-// sampler as path does, and its other strategies add nothing here, so the two estimates coincide. Mitsuba's reference and Tungsten are printed.
+// quadrature within 4 standard errors (about 2% each). bdpt's camera subpath uses the sampler as
+// path does, and its other strategies add nothing here, so the two estimates coincide.
+// Mitsuba's reference values are printed.
 #include "common/render.h"
 #include "core/accel/ray_offset.h"
 #include "core/bsdf/bsdf.h"
@@ -22,7 +23,6 @@
 
 namespace {
 
-const lp::Vec2i kPixel(148, 146);
 const float kGlassEta = 1.5f;  // veach-bidir/bench.xml, bsdf "Glass": intIOR 1.5, extIOR 1
 
 std::string benchFile() { return lptest::sharedDir() + "/scenes/veach-bidir/bench.xml"; }
@@ -34,7 +34,7 @@ struct PixelQuadrature {
 };
 
 // Midpoint rule over n x n sub-pixel positions (box filter: the pixel value is the plain average).
-PixelQuadrature reflectedEmission(const lp::Scene& scene, int n) {
+PixelQuadrature reflectedEmission(const lp::Scene& scene, const lp::Vec2i& kPixel, int n) {
   PixelQuadrature q;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -67,8 +67,8 @@ struct PixelEstimate {
   long lampHits = 0;  // samples carrying the lamp (value > 1000)
 };
 
-// `count` samples of kPixel with the scene's integrator, one after the other.
-PixelEstimate monteCarlo(const lp::Scene& scene, long count) {
+// `count` samples of one pixel with the scene's integrator, one after the other.
+PixelEstimate monteCarlo(const lp::Scene& scene, const lp::Vec2i& kPixel, long count) {
   lp::Integrator& integrator = scene.integrator();
   std::unique_ptr<lp::Sampler> sampler = scene.sensor().sampler().clone();
   integrator.preprocess(scene, *sampler);
@@ -94,30 +94,39 @@ PixelEstimate monteCarlo(const lp::Scene& scene, long count) {
   return e;
 }
 
-TEST(VeachBidirHighlight, PixelMeanEqualsTheQuadratureOfTheMirroredLamp) {
+struct HighlightPixel {
+  lp::Vec2i pixel;
+  long samples;  // enough for ~2000 lamp samples, i.e. a standard error near 2%
+};
+
+TEST(VeachBidirHighlight, PixelMeansEqualTheQuadratureOfTheMirroredLamp) {
   LP_REQUIRE_SHARED();
-  const PixelQuadrature q = reflectedEmission(*lp::loadScene(benchFile(), {{"integrator", "path"}}), 400);
-  ASSERT_TRUE(q.onlyGlass) << "pixel 148,146 must see only the glass egg for maxDepth 2 to isolate the path";
-  ASSERT_GT(q.lampFraction, 0.01) << "the lamp's mirror image must fall into the pixel";
-  std::cout << "quadrature (400 x 400): " << q.value.x << " " << q.value.y << " " << q.value.z << ", lamp covers "
-            << 100 * q.lampFraction << "% of the pixel\n";
-  for (const std::string integrator : {"path", "bdpt"}) {
-    if (!lp::PluginRegistry::instance().exists(lp::ObjectKind::Integrator, integrator)) continue;
-    auto scene = lp::loadScene(benchFile(), {{"integrator", integrator}, {"maxDepth", "2"}});
-    const PixelEstimate e = monteCarlo(*scene, 1000000);
-    std::cout << integrator << ", 1e6 samples: " << e.mean.x << " " << e.mean.y << " " << e.mean.z << " +- "
-              << e.standardError.x << " " << e.standardError.y << " " << e.standardError.z << " (" << e.lampHits
-              << " samples reached the lamp)\n";
-    ASSERT_GE(e.lampHits, 1000) << "too few lamp samples for the standard error to mean anything";
-    for (int c = 0; c < 3; ++c)
-      EXPECT_LE(std::abs(e.mean[c] - q.value[c]), 4 * e.standardError[c])
-          << integrator << " channel " << c << ": " << e.mean[c] << " vs quadrature " << q.value[c];
-    // The check has teeth: a 10% error in the pixel's value would be seen.
-    EXPECT_GT(std::abs(e.mean.x - 1.1 * q.value.x), 4 * e.standardError.x);
-  }
   const lptest::Reference ref = lptest::loadReference("veach-bidir-bdpt-2048spp");
-  std::cout << "Mitsuba's reference (all depths) at 148,146: " << ref.full.at(kPixel.x, kPixel.y, 0) << " (halves "
-            << ref.halfA.at(kPixel.x, kPixel.y, 0) << ", " << ref.halfB.at(kPixel.x, kPixel.y, 0) << ")\n";
+  auto quadratureScene = lp::loadScene(benchFile(), {{"integrator", "path"}});
+  for (const HighlightPixel& h : {HighlightPixel{{148, 146}, 1000000}, HighlightPixel{{149, 146}, 5000000}}) {
+    const lp::Vec2i& p = h.pixel;
+    const PixelQuadrature q = reflectedEmission(*quadratureScene, p, 400);
+    ASSERT_TRUE(q.onlyGlass) << p.x << "," << p.y << " must see only the glass egg for maxDepth 2 to isolate the path";
+    ASSERT_GT(q.lampFraction, 0.001) << "the lamp's mirror image must fall into pixel " << p.x << "," << p.y;
+    std::cout << "pixel " << p.x << "," << p.y << ": quadrature (400 x 400) " << q.value.x << " " << q.value.y << " "
+              << q.value.z << ", lamp covers " << 100 * q.lampFraction << "% of the pixel; Mitsuba's reference (all "
+              << "depths) " << ref.full.at(p.x, p.y, 0) << " (halves " << ref.halfA.at(p.x, p.y, 0) << ", "
+              << ref.halfB.at(p.x, p.y, 0) << ")\n";
+    for (const std::string integrator : {"path", "bdpt"}) {
+      if (!lp::PluginRegistry::instance().exists(lp::ObjectKind::Integrator, integrator)) continue;
+      auto scene = lp::loadScene(benchFile(), {{"integrator", integrator}, {"maxDepth", "2"}});
+      const PixelEstimate e = monteCarlo(*scene, p, h.samples);
+      std::cout << "  " << integrator << ", " << h.samples << " samples: " << e.mean.x << " " << e.mean.y << " "
+                << e.mean.z << " +- " << e.standardError.x << " " << e.standardError.y << " " << e.standardError.z
+                << " (" << e.lampHits << " samples reached the lamp)\n";
+      for (int c = 0; c < 3; ++c)
+        EXPECT_LE(std::abs(e.mean[c] - q.value[c]), 4 * e.standardError[c])
+            << integrator << " pixel " << p.x << "," << p.y << " channel " << c << ": " << e.mean[c]
+            << " vs quadrature " << q.value[c];
+      // The check has teeth: a 10% error in the pixel's value would be seen.
+      EXPECT_LT(4 * e.standardError.x, 0.1 * q.value.x) << integrator << " pixel " << p.x << "," << p.y;
+    }
+  }
 }
 
 }  // namespace

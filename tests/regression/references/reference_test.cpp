@@ -48,6 +48,11 @@ bool findRow(const std::string& key, RefRow& row) {
   return false;
 }
 
+// A pixel rectangle of a bench image.
+struct Mask {
+  int x0, y0, x1, y1;  // half-open
+};
+
 // References that are exempt from the bound for a documented reason (besides refs.tsv's
 // strict = no). living-room-2: Mitsuba's reference is brighter than physics allows where the
 // roller blinds hang. The blinds are closed slabs of two mask layers about 0.25 mm apart;
@@ -56,12 +61,58 @@ bool findRow(const std::string& key, RefRow& row) {
 // slab's lossless inside (white, reflectance 1). The reference shows the blinds at ~4.7 where
 // 0.978-opaque layers allow ~1, in exactly the pixels where the epsilon exceeds the layer gap,
 // and the room is ~2-3% brighter. lightpath's path and bdpt agree with each other, and with
-// Bitterli's independent Tungsten render of the scene to about 1% outside the missing radiator.
-// The numbers are still printed.
+// Bitterli's independent Tungsten render of the scene to about 1% outside the missing radiator
+// (checked below, where Mitsuba's reference must fail the same check). The numbers are printed.
 const char* exemption(const std::string& key) {
   if (key == "living-room-2")
     return "Mitsuba reference artefact at the double-layer mask blinds (ray epsilons), see the comment above";
   return nullptr;
+}
+
+// An exempt reference's second opinion: the scene folder's TungstenRender.exr (Bitterli's render
+// of the original scene at 4x the bench resolution, box-downsampled here). Compared over blocks
+// of 40x30 bench pixels, leaving out the blocks where the original scene has a shape that ours
+// lacks (living-room-2: Mesh130, the radiator at x 268..292, y 112..168 of 320x180, is absent
+// from scene.xml; ours is 5-15% brighter there). Pass: every other block's channel sum within
+// 4% of Tungsten's, and their total within 1%. Measured on the test's two 64-spp renders: path
+// total 1.0025, worst block 1.024; bdpt 1.0022, 1.021; Mitsuba's reference total 1.033, worst
+// block 1.175 (at the blinds), so it fails the check that lightpath passes.
+struct TungstenCheck {
+  int blockW = 40, blockH = 30;
+  Mask missingShape{0, 0, 0, 0};  // blocks touching it are left out
+};
+bool tungstenCheckFor(const std::string& key, TungstenCheck& check) {
+  if (key != "living-room-2") return false;
+  check.missingShape = {240, 90, 320, 180};
+  return true;
+}
+struct TungstenResult {
+  double worstBlock = 0, total = 0;  // ratios to Tungsten
+  bool pass = false;
+};
+TungstenResult compareWithTungsten(const lp::Image& image, const lp::Image& tungstenFull, const TungstenCheck& check) {
+  const lp::Image tungsten = lp::blockAverage(tungstenFull, tungstenFull.width / image.width);
+  TungstenResult r;
+  double sumOurs = 0, sumTungsten = 0, worst = 1.0;
+  for (int by = 0; by + check.blockH <= image.height; by += check.blockH)
+    for (int bx = 0; bx + check.blockW <= image.width; bx += check.blockW) {
+      const Mask& m = check.missingShape;
+      if (bx < m.x1 && bx + check.blockW > m.x0 && by < m.y1 && by + check.blockH > m.y0) continue;
+      double a = 0, t = 0;
+      for (int y = by; y < by + check.blockH; ++y)
+        for (int x = bx; x < bx + check.blockW; ++x)
+          for (int c = 0; c < 3; ++c) {
+            a += image.at(x, y, c);
+            t += tungsten.at(x, y, c);
+          }
+      sumOurs += a;
+      sumTungsten += t;
+      if (std::abs(a / t - 1.0) > std::abs(worst - 1.0)) worst = a / t;
+    }
+  r.worstBlock = worst;
+  r.total = sumOurs / sumTungsten;
+  r.pass = std::abs(worst - 1.0) <= 0.04 && std::abs(r.total - 1.0) <= 0.01;
+  return r;
 }
 
 // Pixel rectangles where a reference is known to be wrong, blanked (set to zero) in all five
@@ -73,27 +124,26 @@ const char* exemption(const std::string& key) {
 // adding the lamp's interior radiance predicts the reference (10.80 vs 10.81 at pixel 208,100;
 // 10.33 vs 10.38 at 209,102); lightpath and Bitterli's Tungsten render agree there (0.37 vs 0.39)
 // and show no rim.
-struct Mask {
-  int x0, y0, x1, y1;  // half-open
-};
 std::vector<Mask> knownReferenceDefects(const std::string& key) {
   if (key == "veach-bidir") return {{192, 88, 224, 120}};
   return {};
 }
-// 4x4 blocks that no two renders at test spp can estimate, blanked like the defects above and
-// checked instead by their own test (highlight_test.cpp). veach-bidir, block (148..151,
-// 144..147): the glass egg's mirror image of the small lamp (radiance 12048) covers 5% of pixel
-// 148,146; a camera path reaches the lamp there with probability 0.3% per sample (the Fresnel
-// reflection, F ~ 0.06, is chosen in proportion to F) and then carries 12048 / spp, and only the
-// s = 0 strategy can make this path (the egg is a delta vertex), so bdpt is no better than path.
-// This block then holds 80-96% of the numerator and 90% of sigma_ref^2 of the whole image: with
-// p = 0.3% the two renders see no hit at all with probability (1 - p)^(2 spp) (68% at 64 spp,
-// 21% at 256), and the ratio becomes ~4.7 without any bias (bdpt seeds 3/4 and 5/6 at 256 spp:
-// 4.69 and 4.78; seeds 1/2: 0.53). highlight_test.cpp shows that the pixel's mean equals a
-// deterministic quadrature of that path (37.2) within 4 standard errors; Mitsuba's reference
-// has 30.7 there (halves 24.9 and 36.5), Tungsten 32.2.
+// Pixels that no two renders at test spp can estimate, blanked like the defects above and
+// checked instead by their own test (highlight_test.cpp). veach-bidir, pixels 148,146 and
+// 149,146: the glass egg's mirror image of the small lamp (radiance 12048) covers 5.3% and 0.8%
+// of them; a camera path reaches the lamp there with probability 0.3% and 0.045% per sample (the
+// Fresnel reflection, F ~ 0.06, is chosen in proportion to F) and then carries 12048 / spp, and
+// only the s = 0 strategy can make this path (the egg is a delta vertex), so bdpt is no better
+// than path. Their 4x4 block then holds 80-96% of the numerator and 90% of sigma_ref^2 of the
+// whole image: the two renders see no hit at all with probability (1 - 0.003)^(2 spp) (68% at
+// 64 spp, 21% at 256), and the ratio becomes ~4.7 without any bias (bdpt at 256 spp, seeds 3/4
+// and 5/6: 4.69 and 4.78; seeds 1/2: 0.53). With the two pixels blanked: 1.10, 1.02, 0.97 (and
+// 1.12, 1.08 at 64 spp, seeds 1/2 and 3/4). highlight_test.cpp shows that both pixels' means
+// equal a deterministic quadrature of that path (37.2 and 5.5) within 4 standard errors;
+// Mitsuba's reference has 30.7 (halves 24.9, 36.5) and 12.8 (halves 1.5, 24.2), Tungsten 32.2
+// and 9.3.
 std::vector<Mask> unsampledHighlights(const std::string& key) {
-  if (key == "veach-bidir") return {{148, 144, 152, 148}};
+  if (key == "veach-bidir") return {{148, 146, 150, 147}};
   return {};
 }
 std::vector<Mask> blankedRegions(const std::string& key) {
@@ -145,7 +195,17 @@ TEST_P(ReferenceTest, BiasTestAgainstMitsuba) {
               << result.meanRatio[0] << " " << result.meanRatio[1] << " " << result.meanRatio[2] << "\n";
     return;
   }
-  if (const char* why = exemption(c.key)) {
+  if (TungstenCheck check; tungstenCheckFor(c.key, check)) {
+    const lp::Image tungsten = lp::readImage(lptest::sharedDir() + "/scenes/" + c.key + "/TungstenRender.exr");
+    const TungstenResult ours = compareWithTungsten(lp::scaledAverage(a.image, b.image), tungsten, check);
+    const TungstenResult mitsuba = compareWithTungsten(ref.full, tungsten, check);
+    std::cout << c << " against Tungsten (40x30 blocks, the missing shape left out): ours total " << ours.total
+              << ", worst block " << ours.worstBlock << "; Mitsuba's reference total " << mitsuba.total
+              << ", worst block " << mitsuba.worstBlock << "\n";
+    EXPECT_TRUE(ours.pass) << "lightpath must agree with Tungsten where the reference is exempt";
+    EXPECT_FALSE(mitsuba.pass) << "the exemption rests on Mitsuba's reference disagreeing with Tungsten";
+  }
+  if (const char* why = exemption(c.key); why && !HasFailure()) {
     std::cout << c << ": ratio " << result.ratio << ", mean ratios " << result.meanRatio[0] << " "
               << result.meanRatio[1] << " " << result.meanRatio[2] << (result.pass ? " (passes)" : " (fails)") << "\n";
     GTEST_SKIP() << why << "; measured ratio " << result.ratio;
@@ -165,7 +225,7 @@ std::vector<RefCase> cases() {
     const bool path = integrator == "path";
     out.push_back({integrator, "cornell-box", 64});
     out.push_back({integrator, "veach-mis", 256});  // at 64 spp the variance estimate is unstable (bdpt: ratio 1.72, means within 0.3%)
-    out.push_back({integrator, "veach-bidir", 256});  // bdpt at 64 spp, blanked as below: 1.10 and 1.16 (seeds 1/2, 3/4)
+    out.push_back({integrator, "veach-bidir", 256});  // bdpt at 64 spp passes too (1.12, 1.08), with less margin
     out.push_back({integrator, "veach-ajar", path ? 256u : 64u});
     out.push_back({integrator, "living-room-2", 64});
     out.push_back({integrator, "dining-room-arealight", 64});
