@@ -1,5 +1,5 @@
 // `point`: an isotropic point light (delta position).
-#include "core/emitter/emitter.h"
+#include "core/emitter/delta_position.h"
 #include "core/math/warp.h"
 #include "core/plugin/builtin.h"
 #include <sstream>
@@ -18,20 +18,13 @@ class PointEmitter final : public Emitter {
     position_ = props.getPoint("position", position_);
     intensity_ = props.getColor("intensity", Spectrum(1.f));
     samplingWeight_ = props.getFloat("samplingWeight", 1.f);
+    if (!(samplingWeight_ >= 0.f)) props.fail("samplingWeight", "must be non-negative");
     flags_ = EmitterFlag::DeltaPosition;
   }
 
   Spectrum sampleDirect(const Point3& ref, const Point2&, EmitterDirectSample& ds) const override {
-    ds.p = position_;
-    ds.n = Normal3(0.f);
-    ds.d = position_ - ref;
-    const float dist2 = glm::dot(ds.d, ds.d);
-    if (!(dist2 > 0.f)) return Spectrum(0.f);
-    ds.dist = std::sqrt(dist2);
-    ds.d /= ds.dist;
-    ds.pdf = 1.f;
-    ds.delta = true;
-    return intensity_ / dist2;
+    const float dist2 = sampleDeltaPosition(position_, ref, ds);
+    return dist2 > 0.f ? intensity_ / dist2 : Spectrum(0.f);
   }
   float pdfDirect(const Point3&, const EmitterDirectSample&) const override { return 0.f; }
 

@@ -1,5 +1,5 @@
 // `spot`: a point light restricted to a cone (Mitsuba 0.6's spot).
-#include "core/emitter/emitter.h"
+#include "core/emitter/delta_position.h"
 #include "core/math/warp.h"
 #include "core/plugin/builtin.h"
 #include "core/texture/texture.h"
@@ -33,16 +33,8 @@ class SpotEmitter final : public Emitter {
   }
 
   Spectrum sampleDirect(const Point3& ref, const Point2&, EmitterDirectSample& ds) const override {
-    ds.p = position_;
-    ds.n = Normal3(0.f);
-    ds.d = position_ - ref;
-    const float dist2 = glm::dot(ds.d, ds.d);
-    if (!(dist2 > 0.f)) return Spectrum(0.f);
-    ds.dist = std::sqrt(dist2);
-    ds.d /= ds.dist;
-    ds.pdf = 1.f;
-    ds.delta = true;
-    return emitted(-ds.d) / dist2;
+    const float dist2 = sampleDeltaPosition(position_, ref, ds);
+    return dist2 > 0.f ? emitted(-ds.d) / dist2 : Spectrum(0.f);
   }
   float pdfDirect(const Point3&, const EmitterDirectSample&) const override { return 0.f; }
 

@@ -75,3 +75,26 @@ TEST(LightSelection, SamplingWeightScalesTheShare) {
 }
 
 }  // namespace
+
+namespace {
+
+// A negative samplingWeight is refused with the file position, for every emitter that has one.
+TEST(LightSelection, NegativeSamplingWeightIsAnError) {
+  for (const std::string emitter : {R"(<emitter type="point"><float name="samplingWeight" value="-1"/></emitter>)",
+                                    R"(<emitter type="spot"><float name="samplingWeight" value="-1"/></emitter>)",
+                                    R"(<emitter type="constant"><float name="samplingWeight" value="-1"/></emitter>)"}) {
+    const std::string xml = R"(<scene version="0.6.0"><sensor type="perspective"><film type="hdrfilm">)"
+                            R"(<integer name="width" value="4"/><integer name="height" value="4"/></film></sensor>)" +
+                            emitter + "</scene>";
+    try {
+      lptest::buildFromXml(xml);
+      ADD_FAILURE() << "accepted: " << emitter;
+    } catch (const lp::LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find("samplingWeight"), std::string::npos) << e.what();
+      EXPECT_EQ(e.where().file, "test-scene.xml") << e.describe();
+      EXPECT_EQ(e.where().line, 1) << e.describe();
+    }
+  }
+}
+
+}  // namespace
