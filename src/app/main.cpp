@@ -50,6 +50,7 @@ void printStatistics(const RenderResult& r, const Image& img) {
 int renderScene(const std::string& path, const app::Options& o) {
   XmlNodePtr root = parseSceneFile(path, o.defines);
   overrideIntegrator(*root, o.integrator);
+  if (o.strategies) setIntegratorSwitch(*root, "strategies");
   const std::vector<LoadError> missing = missingPlugins(*root);
   if (!missing.empty()) {
     for (const auto& e : missing) std::cerr << e.describe() << "\n";

@@ -26,6 +26,7 @@ int parseOptions(int argc, char** argv, Options& o) {
       ("threads,p", po::value<int>(&o.threads), "number of render threads (default: all cores)")
       ("define,D", po::value<std::vector<std::string>>(&defines), "set a scene parameter: -D name=value (repeatable)")
       ("integrator,i", po::value<std::string>(&o.integrator), "replace the scene's integrator (path, bdpt, pcbpt, ...); its parameters come from the scene or -D")
+      ("strategies", "also write the integrator's per-(s,t) strategy images beside the output (bdpt: sets its 'strategies' parameter)")
       ("spp", po::value<int64_t>(&spp), "samples per pixel (overrides the sampler's sampleCount)")
       ("seed", po::value<int64_t>(&seed), "random seed (default: the sampler's seed, 0)")
       ("time-limit", po::value<double>(&timeLimit), "render whole passes until SEC seconds are spent")
@@ -66,6 +67,7 @@ int parseOptions(int argc, char** argv, Options& o) {
   o.listPlugins = vm.count("list-plugins") > 0;
   o.pluginDocs = vm.count("plugin-docs") > 0;
   o.checkOnly = vm.count("check") > 0;
+  o.strategies = vm.count("strategies") > 0;
   for (const std::string& d : defines) {
     const size_t eq = d.find('=');
     if (eq == std::string::npos || eq == 0) {

@@ -25,6 +25,7 @@ struct Options {
   bool listPlugins = false;                 // --list-plugins
   bool pluginDocs = false;                  // --plugin-docs
   bool checkOnly = false;                   // --check: load the scene, report, render nothing
+  bool strategies = false;                  // --strategies: the integrator's per-strategy images
 };
 
 // Parses argv. Returns an exit code >= 0 when the program should stop (help, version, or a

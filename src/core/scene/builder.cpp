@@ -72,6 +72,15 @@ void overrideIntegrator(XmlNode& root, const std::string& type) {
   root.children.push_back(XmlChild{"", node, root.location});
 }
 
+void setIntegratorSwitch(XmlNode& root, const std::string& name) {
+  for (XmlChild& child : root.children)
+    if (child.node->kind == ObjectKind::Integrator) {
+      child.node->props.setBool(name, true, child.node->location);
+      return;
+    }
+  throw LoadError(root.location, "--" + name + " needs an integrator: the scene names none (use -i, e.g. -i bdpt)");
+}
+
 namespace {
 void collectMissing(const XmlNode& node, std::map<std::pair<int, std::string>, bool>& seen, std::vector<LoadError>& out) {
   if (node.kind != ObjectKind::Scene) {

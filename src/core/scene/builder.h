@@ -17,6 +17,10 @@ struct BuildOptions {
 
 // Applies the integrator override to the tree (before plugins are listed or loaded).
 void overrideIntegrator(XmlNode& root, const std::string& type);
+// Sets the boolean parameter `name` to true on the scene's integrator (a command-line switch
+// such as --strategies). An integrator that does not read it gets the usual unused-parameter
+// warning. Throws LoadError when the scene names no integrator.
+void setIntegratorSwitch(XmlNode& root, const std::string& name);
 std::shared_ptr<Scene> buildScene(const XmlNodePtr& root, const BuildOptions& options = {});
 // Creates a single object from a node (and its children); for tests and tools.
 ObjectPtr buildObject(const XmlNodePtr& node);

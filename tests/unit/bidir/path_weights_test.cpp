@@ -84,7 +84,9 @@ void expectDensitiesMatch(const Scene& scene, const std::vector<PathVertex>& x, 
     return false;
   };
   auto nearAt = [&](int i, double got, double want, const std::string& label) {
-    if (!shortSegmentNear(i)) EXPECT_NEAR(got, want, 5e-2 * std::abs(want) + 1e-12) << what << ": " << label;
+    if (!shortSegmentNear(i)) {
+      EXPECT_NEAR(got, want, 5e-2 * std::abs(want) + 1e-12) << what << ": " << label;
+    }
     ++stats.compared;
     if (std::abs(got - want) <= 1e-3 * std::abs(want) + 1e-12) ++stats.tight;
   };

@@ -164,6 +164,35 @@ TEST_F(CommandLine, WritesExrWithMetadataAndPng) {
   for (const auto& e : fs::directory_iterator(dir_)) EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos);
 }
 
+// --strategies sets the integrator's `strategies` switch: bdpt writes one weighted and one
+// unweighted image per (s, t) beside the output; an integrator without it warns (an error
+// under -w); a scene without an integrator is told to name one.
+TEST_F(CommandLine, StrategiesSwitchWritesPerStrategyImages) {
+  const std::string s = writeScene("st.xml", "  <shape type=\"sphere\"><emitter type=\"area\"/></shape>"
+                                             "  <shape type=\"rectangle\"/>");
+  const std::string out = (dir_ / "st.exr").string();
+  const CliRun r = lightpath("-q -i bdpt --strategies --spp 2 -o " + out + " " + s);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  int weighted = 0, unweighted = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    const std::string name = e.path().filename().string();
+    weighted += name.find("-weighted.exr") != std::string::npos;
+    unweighted += name.find("-unweighted.exr") != std::string::npos;
+  }
+  EXPECT_EQ(weighted, 2 + 3 + 4 + 5 + 6) << "lengths 1..5 (strategyMaxDepth 5) have 2..6 strategies";
+  EXPECT_EQ(unweighted, weighted);
+  EXPECT_EQ(lp::readImage((dir_ / "st-s1-t2-weighted.exr").string()).width, 16);
+
+  const CliRun path = lightpath("-q -i path --strategies --spp 1 -o " + out + " " + s);
+  EXPECT_EQ(path.exitCode, 0) << path.output;
+  EXPECT_NE(path.output.find("\"strategies\" is not used by \"path\""), std::string::npos) << path.output;
+  expectError(lightpath("-q -w -i path --strategies --spp 1 -o " + out + " " + s), "st.xml:2", "strategies");
+
+  const std::string bare = (dir_ / "bare.xml").string();
+  std::ofstream(bare) << "<scene version=\"0.6.0\">\n  <sensor type=\"perspective\"/>\n</scene>\n";
+  expectError(lightpath("-q --strategies -o " + out + " " + bare), "bare.xml:1", "needs an integrator");
+}
+
 TEST_F(CommandLine, FailedRenderLeavesTheExistingOutputIntact) {
   const std::string out = (dir_ / "keep.exr").string();
   const std::string good = writeScene("good.xml", "  <shape type=\"sphere\"/>");
