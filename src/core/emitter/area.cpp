@@ -17,8 +17,7 @@ class AreaEmitter final : public Emitter {
  public:
   explicit AreaEmitter(const Properties& props) {
     radiance_ = getTexture(props, "radiance", 1.f);
-    samplingWeight_ = props.getFloat("samplingWeight", 1.f);
-    if (!(samplingWeight_ >= 0.f)) props.fail("samplingWeight", "must be non-negative");
+    samplingWeight_ = readSamplingWeight(props);
     flags_ = EmitterFlag::Surface;
   }
 

@@ -13,8 +13,7 @@ class ConstantEmitter final : public Emitter {
   explicit ConstantEmitter(const Properties& props) {
     radiance_ = props.getColor("radiance", Spectrum(1.f));
     if (!isValidRadiance(radiance_)) props.fail("radiance", "\"radiance\" must be finite and not negative");
-    samplingWeight_ = props.getFloat("samplingWeight", 1.f);
-    if (!(samplingWeight_ >= 0.f)) props.fail("samplingWeight", "must be non-negative");
+    samplingWeight_ = readSamplingWeight(props);
     flags_ = EmitterFlag::Infinite;
   }
 

@@ -18,8 +18,7 @@ class DirectionalEmitter final : public Emitter {
     if (!(glm::length(dir) > 0.f) || !std::isfinite(glm::length(dir)))
       props.fail(props.has("direction") ? "direction" : "toWorld", "the light direction must be a nonzero vector");
     direction_ = glm::normalize(dir);
-    samplingWeight_ = props.getFloat("samplingWeight", 1.f);
-    if (!(samplingWeight_ >= 0.f)) props.fail("samplingWeight", "must be non-negative");
+    samplingWeight_ = readSamplingWeight(props);
     flags_ = EmitterFlag::DeltaDirection | EmitterFlag::Infinite;
   }
 

@@ -4,6 +4,7 @@
 #pragma once
 #include "core/math/vec.h"
 #include "core/object.h"
+#include "core/properties.h"
 #include "core/scene/interaction.h"
 
 namespace lp {
@@ -34,6 +35,14 @@ struct EmitterRaySample {
   float pdfPos = 0.f;  // per unit area (1 for delta positions)
   float pdfDir = 0.f;  // per solid angle (1 for delta directions)
 };
+
+// The `samplingWeight` every emitter takes (default 1): a factor on its share in light selection.
+// Negative weights are refused at the parameter's file:line.
+inline float readSamplingWeight(const Properties& props) {
+  const float w = props.getFloat("samplingWeight", 1.f);
+  if (!(w >= 0.f)) props.fail("samplingWeight", "must be non-negative");
+  return w;
+}
 
 class Emitter : public Object {
  public:

@@ -43,9 +43,7 @@ LatLongMap loadMap(const Properties& props) {
 class EnvMapEmitter final : public LatLongEmitter {
  public:
   explicit EnvMapEmitter(const Properties& props)
-      : LatLongEmitter(loadMap(props), props.getFloat("samplingWeight", 1.f)), filename_(props.getString("filename")) {
-    if (!(samplingWeight_ >= 0.f)) props.fail("samplingWeight", "must be non-negative");
-  }
+      : LatLongEmitter(loadMap(props), readSamplingWeight(props)), filename_(props.getString("filename")) {}
 
   std::string toString() const override {
     std::ostringstream os;

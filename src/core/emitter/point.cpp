@@ -17,8 +17,7 @@ class PointEmitter final : public Emitter {
     position_ = props.getTransform("toWorld", Transform()).point(Point3(0.f));
     position_ = props.getPoint("position", position_);
     intensity_ = props.getColor("intensity", Spectrum(1.f));
-    samplingWeight_ = props.getFloat("samplingWeight", 1.f);
-    if (!(samplingWeight_ >= 0.f)) props.fail("samplingWeight", "must be non-negative");
+    samplingWeight_ = readSamplingWeight(props);
     flags_ = EmitterFlag::DeltaPosition;
   }
 

@@ -26,8 +26,7 @@ class SpotEmitter final : public Emitter {
     cosBeam_ = std::cos(beam_);
     texture_ = props.has("texture") ? getTexture(props, "texture") : nullptr;
     toWorld_ = readPlacement(props);
-    samplingWeight_ = props.getFloat("samplingWeight", 1.f);
-    if (!(samplingWeight_ >= 0.f)) props.fail("samplingWeight", "must be non-negative");
+    samplingWeight_ = readSamplingWeight(props);
     position_ = toWorld_.point(Point3(0.f));
     flags_ = EmitterFlag::DeltaPosition;
   }

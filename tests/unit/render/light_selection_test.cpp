@@ -59,10 +59,6 @@ TEST(LightSelection, ProportionalToLuminanceOfPower) {
   }
 }
 
-}  // namespace
-
-namespace {
-
 // samplingWeight multiplies an area light's power, and so its share.
 TEST(LightSelection, SamplingWeightScalesTheShare) {
   std::string xml = twoLightsXml;
@@ -74,15 +70,15 @@ TEST(LightSelection, SamplingWeightScalesTheShare) {
   EXPECT_NEAR(big, 24.0 / (24.0 + 4.5758 + 2.0), 1e-4);
 }
 
-}  // namespace
-
-namespace {
-
-// A negative samplingWeight is refused with the file position, for every emitter that has one.
+// A negative samplingWeight is refused at its file:line by every emitter (one reader,
+// readSamplingWeight in emitter.h).
 TEST(LightSelection, NegativeSamplingWeightIsAnError) {
-  for (const std::string emitter : {R"(<emitter type="point"><float name="samplingWeight" value="-1"/></emitter>)",
-                                    R"(<emitter type="spot"><float name="samplingWeight" value="-1"/></emitter>)",
-                                    R"(<emitter type="constant"><float name="samplingWeight" value="-1"/></emitter>)"}) {
+  const std::string weight = R"(<float name="samplingWeight" value="-1"/>)";
+  for (const std::string& emitter :
+       {"<emitter type=\"point\">\n" + weight + "</emitter>", "<emitter type=\"spot\">\n" + weight + "</emitter>",
+        "<emitter type=\"directional\">\n" + weight + "</emitter>", "<emitter type=\"constant\">\n" + weight + "</emitter>",
+        "<emitter type=\"sunsky\">\n" + weight + "</emitter>",
+        "<shape type=\"rectangle\"><emitter type=\"area\">\n" + weight + "</emitter></shape>"}) {
     const std::string xml = R"(<scene version="0.6.0"><sensor type="perspective"><film type="hdrfilm">)"
                             R"(<integer name="width" value="4"/><integer name="height" value="4"/></film></sensor>)" +
                             emitter + "</scene>";
@@ -90,9 +86,9 @@ TEST(LightSelection, NegativeSamplingWeightIsAnError) {
       lptest::buildFromXml(xml);
       ADD_FAILURE() << "accepted: " << emitter;
     } catch (const lp::LoadError& e) {
-      EXPECT_NE(std::string(e.what()).find("samplingWeight"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("samplingWeight"), std::string::npos) << e.describe();
       EXPECT_EQ(e.where().file, "test-scene.xml") << e.describe();
-      EXPECT_EQ(e.where().line, 1) << e.describe();
+      EXPECT_EQ(e.where().line, 2) << "the weight's own line: " << e.describe();
     }
   }
 }

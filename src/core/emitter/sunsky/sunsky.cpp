@@ -166,8 +166,7 @@ class SunSkyEmitter final : public LatLongEmitter {
 
  private:
   SunSkyEmitter(const Properties& props, const SunSkySettings& s)
-      : LatLongEmitter(bakeMap(s), props.getFloat("samplingWeight", 1.f)), s_(s) {
-    if (!(samplingWeight_ >= 0.f)) props.fail("samplingWeight", "must be non-negative");
+      : LatLongEmitter(bakeMap(s), readSamplingWeight(props)), s_(s) {
     if (!(maxComponent(map_.integral()) > 0.f))
       throw LoadError(props.location(), "the sun and sky emit nothing (skyScale and sunScale are both 0?)");
   }
