@@ -59,7 +59,7 @@ TEST(BdptIntegrator, FurnaceGivesItsExactValueWithEveryOption) {
     bdpttest::meanAndError(img, 1, mean, err);
     // Five standard errors: a 1-in-a-million miss for an unbiased estimator.
     EXPECT_NEAR(mean, 2.0, 5.0 * err) << "bdpt " << params << ": mean " << mean << " +- " << err;
-    EXPECT_LT(5.0 * err, 0.02) << params;  // so that the check above has teeth: a 1% bias (0.02) fails it
+    EXPECT_LT(5.0 * err, 0.02) << params;  // the tolerance stays under 1%, so a 2% bias cannot pass
   }
 }
 
@@ -67,6 +67,7 @@ TEST(BdptIntegrator, FurnaceGivesItsExactValueWithEveryOption) {
 // film area / crop area (bdpt.cpp); the furnace must still give 2 in the crop, and light tracing
 // alone (the unweighted t = 1 images) must still see the emission seen directly (Le = 1, s = 1)
 // and after one bounce (albedo Le = 0.5, s = 2). Without the scale these would be 8.5x too small.
+// The crop goes through the scene file (cropOffsetX ...), so the test covers the parse too.
 TEST(BdptIntegrator, FurnaceWithCropWindowGivesItsExactValue) {
   lptest::ScratchDir dir("bdpt-crop");
   std::ifstream in(furnace());
@@ -98,7 +99,7 @@ TEST(BdptIntegrator, FurnaceWithCropWindowGivesItsExactValue) {
     bdpttest::meanAndError(strategyImage, 1, m, e);
     std::cout << name << " in the crop: " << m << " +- " << e << " (expected " << expected << ")\n";
     EXPECT_NEAR(m, expected, 5.0 * e) << name;
-    EXPECT_LT(5.0 * e, 0.1 * expected) << name;  // a 10% error would be seen
+    EXPECT_LT(5.0 * e, 0.1 * expected) << name;  // tolerance under 10%: a 20% error cannot pass
     ++checked;
   }
   EXPECT_EQ(checked, 2);
@@ -112,7 +113,7 @@ TEST(BdptIntegrator, FurnaceWithMaxDepthMatchesTheTruncatedSeries) {
   double mean = 0, err = 0;
   bdpttest::meanAndError(img, 0, mean, err);
   EXPECT_NEAR(mean, 1.75, 5.0 * err) << mean << " +- " << err;
-  EXPECT_LT(5.0 * err, 0.0175);  // a 1% bias would fail the check above
+  EXPECT_LT(5.0 * err, 0.0175);  // the tolerance stays under 1%, so a 2% bias cannot pass
 }
 
 TEST(BdptIntegrator, StrategyImagesAddUpToTheImage) {

@@ -5,9 +5,13 @@
 // checked here instead: a deterministic quadrature of the path over each pixel against path's and
 // bdpt's Monte Carlo means of many samples of that one pixel. maxDepth 2 leaves this the only path either
 // integrator can make there (the pixel sees nothing but glass), so the two must agree with the
-// quadrature within 4 standard errors (about 2% each). bdpt's camera subpath uses the sampler as
-// path does, and its other strategies add nothing here, so the two estimates coincide.
-// Mitsuba's reference values are printed.
+// quadrature within 4 standard errors (the standard error is about 2%, so the tolerance about
+// 8%; it must stay under 10%, so a 20% error cannot pass). bdpt's camera subpath uses the
+// sampler as path does, and its other strategies add nothing here, so the two estimates coincide.
+// Limits: this checks the depth-2 mirror term only (the pixels' longer paths, e.g. light refracted
+// through the egg, add about 0.5 and are not checked here), and the quadrature uses lightpath's
+// own intersection, Fresnel and emitter code, so it checks the sampling, not the scene model.
+// Mitsuba's all-depth reference values are printed.
 #include "common/render.h"
 #include "core/accel/ray_offset.h"
 #include "core/bsdf/bsdf.h"
@@ -34,12 +38,12 @@ struct PixelQuadrature {
 };
 
 // Midpoint rule over n x n sub-pixel positions (box filter: the pixel value is the plain average).
-PixelQuadrature reflectedEmission(const lp::Scene& scene, const lp::Vec2i& kPixel, int n) {
+PixelQuadrature reflectedEmission(const lp::Scene& scene, const lp::Vec2i& pixel, int n) {
   PixelQuadrature q;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       lp::Ray ray;
-      const lp::Point2 raster(kPixel.x + (i + 0.5f) / n, kPixel.y + (j + 0.5f) / n);
+      const lp::Point2 raster(pixel.x + (i + 0.5f) / n, pixel.y + (j + 0.5f) / n);
       scene.sensor().sampleRay(raster, {0.5f, 0.5f}, ray);
       lp::SurfaceInteraction si;
       if (!scene.intersect(ray, si) || !si.bsdf() || si.bsdf()->hasSmoothLobe()) {
@@ -68,11 +72,11 @@ struct PixelEstimate {
 };
 
 // `count` samples of one pixel with the scene's integrator, one after the other.
-PixelEstimate monteCarlo(const lp::Scene& scene, const lp::Vec2i& kPixel, long count) {
+PixelEstimate monteCarlo(const lp::Scene& scene, const lp::Vec2i& pixel, long count) {
   lp::Integrator& integrator = scene.integrator();
   std::unique_ptr<lp::Sampler> sampler = scene.sensor().sampler().clone();
   integrator.preprocess(scene, *sampler);
-  lp::ImageBlock block(kPixel, lp::Vec2i(1), &scene.sensor().film().filter());
+  lp::ImageBlock block(pixel, lp::Vec2i(1), &scene.sensor().film().filter());
   lp::SplatList splats;
   lp::Counters counters;
   lp::SampleSink sink(block, splats, counters);
@@ -80,8 +84,8 @@ PixelEstimate monteCarlo(const lp::Scene& scene, const lp::Vec2i& kPixel, long c
   PixelEstimate e;
   for (long i = 0; i < count; ++i) {
     block.clear();
-    sampler->startPixelSample(kPixel, uint32_t(i));
-    integrator.renderSample(scene, kPixel, *sampler, sink);
+    sampler->startPixelSample(pixel, uint32_t(i));
+    integrator.renderSample(scene, pixel, *sampler, sink);
     glm::dvec3 v(0.0);
     for (const glm::dvec4& d : block.data()) v += glm::dvec3(d);
     sum += v;
@@ -123,7 +127,7 @@ TEST(VeachBidirHighlight, PixelMeansEqualTheQuadratureOfTheMirroredLamp) {
         EXPECT_LE(std::abs(e.mean[c] - q.value[c]), 4 * e.standardError[c])
             << integrator << " pixel " << p.x << "," << p.y << " channel " << c << ": " << e.mean[c]
             << " vs quadrature " << q.value[c];
-      // The check has teeth: a 10% error in the pixel's value would be seen.
+      // The check has teeth: the tolerance stays under 10% of the value.
       EXPECT_LT(4 * e.standardError.x, 0.1 * q.value.x) << integrator << " pixel " << p.x << "," << p.y;
     }
   }

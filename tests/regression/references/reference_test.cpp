@@ -60,7 +60,7 @@ struct Mask {
 // |position| off the surface, so connections into the slab skip the front layer and see the
 // slab's lossless inside (white, reflectance 1). The reference shows the blinds at ~4.7 where
 // 0.978-opaque layers allow ~1, in exactly the pixels where the epsilon exceeds the layer gap,
-// and the room is ~2-3% brighter. lightpath's path and bdpt agree with each other, and with
+// and the room is about 3% brighter. lightpath's path and bdpt agree with each other, and with
 // Bitterli's independent Tungsten render of the scene to about 1% outside the missing radiator
 // (checked below, where Mitsuba's reference must fail the same check). The numbers are printed.
 const char* exemption(const std::string& key) {
@@ -72,8 +72,9 @@ const char* exemption(const std::string& key) {
 // An exempt reference's second opinion: the scene folder's TungstenRender.exr (Bitterli's render
 // of the original scene at 4x the bench resolution, box-downsampled here). Compared over blocks
 // of 40x30 bench pixels, leaving out the blocks where the original scene has a shape that ours
-// lacks (living-room-2: Mesh130, the radiator at x 268..292, y 112..168 of 320x180, is absent
-// from scene.xml; ours is 5-15% brighter there). Pass: every other block's channel sum within
+// lacks (living-room-2: Mesh130, the radiator at about x 268..292, y 112..168 of 320x180, is
+// absent from scene.xml; ours is 5-15% brighter there): the block-aligned rectangle x >= 240,
+// y >= 90 is left out. Pass: every other block's channel sum within
 // 4% of Tungsten's, and their total within 1%. Measured on the test's two 64-spp renders: path
 // total 1.0025, worst block 1.024; bdpt 1.0022, 1.021; Mitsuba's reference total 1.033, worst
 // block 1.175 (at the blinds), so it fails the check that lightpath passes.
@@ -92,6 +93,8 @@ struct TungstenResult {
 };
 TungstenResult compareWithTungsten(const lp::Image& image, const lp::Image& tungstenFull, const TungstenCheck& check) {
   const lp::Image tungsten = lp::blockAverage(tungstenFull, tungstenFull.width / image.width);
+  if (tungsten.width != image.width || tungsten.height != image.height)
+    throw std::runtime_error("TungstenRender.exr is not a multiple of the bench resolution");
   TungstenResult r;
   double sumOurs = 0, sumTungsten = 0, worst = 1.0;
   for (int by = 0; by + check.blockH <= image.height; by += check.blockH)
