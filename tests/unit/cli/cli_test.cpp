@@ -58,6 +58,10 @@ class CommandLine : public ::testing::Test {
       << extra << "\n</scene>\n";
     return path;
   }
+  // The small scene with a glowing sphere over a rectangle, for renders that must succeed.
+  std::string writeLitScene(const std::string& name) {
+    return writeScene(name, "  <shape type=\"sphere\"><emitter type=\"area\"/></shape>  <shape type=\"rectangle\"/>");
+  }
   void expectError(const CliRun& r, const std::string& where, const std::string& phrase) {
     EXPECT_FALSE(r.crashed) << r.output;
     EXPECT_NE(r.exitCode, 0) << r.output;
@@ -148,8 +152,7 @@ TEST_F(CommandLine, BadOptionsAreUsageErrors) {
 }
 
 TEST_F(CommandLine, WritesExrWithMetadataAndPng) {
-  const std::string s = writeScene("ok.xml", "  <shape type=\"sphere\"><emitter type=\"area\"/></shape>"
-                                             "  <shape type=\"rectangle\"/>");
+  const std::string s = writeLitScene("ok.xml");
   const std::string out = (dir_ / "ok.exr").string();
   const CliRun r = lightpath("-q --spp 3 --seed 5 -o " + out + " " + s);
   ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -168,8 +171,7 @@ TEST_F(CommandLine, WritesExrWithMetadataAndPng) {
 // unweighted image per (s, t) beside the output; an integrator without it warns (an error
 // under -w); a scene without an integrator is told to name one.
 TEST_F(CommandLine, StrategiesSwitchWritesPerStrategyImages) {
-  const std::string s = writeScene("st.xml", "  <shape type=\"sphere\"><emitter type=\"area\"/></shape>"
-                                             "  <shape type=\"rectangle\"/>");
+  const std::string s = writeLitScene("st.xml");
   const std::string out = (dir_ / "st.exr").string();
   const CliRun r = lightpath("-q -i bdpt --strategies --spp 2 -o " + out + " " + s);
   ASSERT_EQ(r.exitCode, 0) << r.output;
