@@ -9,29 +9,27 @@ namespace lp {
 namespace bidir {
 
 void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t,
-                  const PathVertex* yLast, const PathVertex* zLast, const Emitter* hitEmitter, MisPath& mis) {
+                  const Emitter* hitEmitter, MisPath& mis) {
   const int n = s + t;
   MisVertex* x = mis.vertices;
   mis.n = n;
-  auto Y = [&](int i) -> const PathVertex& { return (i == s - 1 && yLast) ? *yLast : y[i]; };
-  auto Z = [&](int j) -> const PathVertex& { return (j == t - 1 && zLast) ? *zLast : z[j]; };
-  for (int i = 0; i < s; ++i) x[i] = MisVertex{Y(i).pdfFwd, Y(i).pdfRev, Y(i).delta};
-  for (int j = 0; j < t; ++j) x[n - 1 - j] = MisVertex{Z(j).pdfRev, Z(j).pdfFwd, Z(j).delta};
+  for (int i = 0; i < s; ++i) x[i] = MisVertex{y[i].pdfFwd, y[i].pdfRev, y[i].delta};
+  for (int j = 0; j < t; ++j) x[n - 1 - j] = MisVertex{z[j].pdfRev, z[j].pdfFwd, z[j].delta};
 
   if (s == 0) {
     // z_{t-1} starts the path as the emitter-side walk would have started it.
-    const PathVertex& C = Z(t - 1);
-    const PathVertex& Cp = Z(t - 2);
+    const PathVertex& C = z[t - 1];
+    const PathVertex& Cp = z[t - 2];
     x[0].pdfLight = pdfEmitterOrigin(scene, *hitEmitter, C, Cp);
     x[0].delta = false;
     x[1].pdfLight = pdfEmission(*hitEmitter, C, Cp);
   } else {
     // The connection y_{s-1} -- z_{t-1}: both ends scatter through their smooth lobes, and
     // the densities across the connection follow from the actual neighbours.
-    const PathVertex& L = Y(s - 1);
-    const PathVertex* Lp = s >= 2 ? &Y(s - 2) : nullptr;
-    const PathVertex& C = Z(t - 1);
-    const PathVertex* Cp = t >= 2 ? &Z(t - 2) : nullptr;
+    const PathVertex& L = y[s - 1];
+    const PathVertex* Lp = s >= 2 ? &y[s - 2] : nullptr;
+    const PathVertex& C = z[t - 1];
+    const PathVertex* Cp = t >= 2 ? &z[t - 2] : nullptr;
     x[s].pdfLight = pdfNext(scene, Lp, L, C, TransportMode::Importance);
     x[s - 1].pdfSensor = pdfNext(scene, Cp, C, L, TransportMode::Radiance);
     x[s - 1].delta = x[s].delta = false;
@@ -40,7 +38,7 @@ void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVert
     if (s == 1 && L.emitter) x[0].pdfLight = pdfEmitterOrigin(scene, *L.emitter, L, C);
   }
   // Ends that the other walk can never hit: delta emitters and pinhole sensors.
-  const PathVertex& first = s > 0 ? Y(0) : Z(t - 1);
+  const PathVertex& first = s > 0 ? y[0] : z[t - 1];
   if (first.kind == VertexKind::Emitter && first.emitter && first.emitter->isDelta()) x[0].pdfSensor = 0.0;
   if (scene.sensor().isDeltaPosition()) x[n - 1].pdfLight = 0.0;
   // An emitter at infinity has no point to join to the sensor (connectSensor needs one): for
@@ -57,7 +55,7 @@ Spectrum connectEmitterHit(const Scene& scene, const PathVertex* z, int t, const
   if (C.kind == VertexKind::Environment) Le = emitter.evalEnvironment(C.toSky);
   else if (C.kind == VertexKind::Surface) Le = emitter.eval(C.si, directionBetween(C, z[t - 2]));
   if (isBlack(Le)) return Spectrum(0.f);
-  buildMisPath(scene, nullptr, 0, z, t, nullptr, nullptr, &emitter, mis);
+  buildMisPath(scene, nullptr, 0, z, t, &emitter, mis);
   return C.beta * Le;
 }
 
@@ -98,7 +96,7 @@ Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& 
   } else {
     y0.si.ng = ds.n;
   }
-  buildMisPath(scene, &y0, 1, z, t, nullptr, nullptr, nullptr, mis);
+  buildMisPath(scene, &y0, 1, z, t, nullptr, mis);
   if (mis.madeVertex) *mis.madeVertex = y0;
   return C.beta * f * std::abs(Frame::cosTheta(wo)) * Li / pmf;
 }
@@ -129,7 +127,7 @@ Spectrum connectSensor(const Scene& scene, const PathVertex* y, int s, Sampler& 
   z0.si.p = sds.p;
   z0.si.ng = Normal3(0.f);
   z0.pdfFwd = 1.0;  // position density of the pinhole
-  buildMisPath(scene, y, s, &z0, 1, nullptr, nullptr, nullptr, mis);
+  buildMisPath(scene, y, s, &z0, 1, nullptr, mis);
   if (mis.madeVertex) *mis.madeVertex = z0;
   raster = sds.raster;
   return L.beta * f * We;
@@ -164,7 +162,7 @@ Spectrum connectVertices(const Scene& scene, const PathVertex* y, int s, const P
   const Spectrum value = L.beta * fL * fC * C.beta * (cosL * std::abs(Frame::cosTheta(woC)) / dist2);
   if (isBlack(value)) return Spectrum(0.f);
   if (scene.occluded(spawnRayBetween(L.p(), L.ng(), C.p(), C.ng()))) return Spectrum(0.f);
-  buildMisPath(scene, y, s, z, t, nullptr, nullptr, nullptr, mis);
+  buildMisPath(scene, y, s, z, t, nullptr, mis);
   return value;
 }
 

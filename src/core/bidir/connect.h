@@ -15,12 +15,14 @@ class Scene;
 
 namespace bidir {
 
-// Room for the MIS view of one full path.
+// Room for the MIS view of one full path. Every function below that returns a non-black
+// sample has filled it for that sample's path.
 struct MisPath {
   MisVertex* vertices = nullptr;  // capacity: at least s + t
   int n = 0;
   // When set, receives the vertex the connection made itself (y_0 of next-event estimation,
-  // z_0 of a sensor connection), so that tests and tools can rebuild the full path.
+  // z_0 of a sensor connection): the density test (tests/unit/bidir) rebuilds the full path
+  // from it. The integrators leave it null.
   PathVertex* madeVertex = nullptr;
 };
 
@@ -40,12 +42,13 @@ Spectrum connectSensor(const Scene& scene, const PathVertex* y, int s, Sampler& 
 // s >= 1, t >= 2 through the two subpaths' own end vertices (for s = 1: y_0 on a surface emitter).
 Spectrum connectVertices(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t, MisPath& mis);
 
-// Fills `mis` for the path y_0 .. y_{s-1} z_{t-1} .. z_0, with yLast / zLast replacing y_{s-1}
-// / z_{t-1} when they are not null (vertices made by the connection itself), and the
-// densities at the two connection ends and their neighbours recomputed for this path.
-// For s = 0, `hitEmitter` is the emitter that z_{t-1} stands for.
+// Fills `mis` for the path y_0 .. y_{s-1} z_{t-1} .. z_0, with the densities at the two
+// connection ends and their neighbours recomputed for this path. A vertex the connection made
+// itself (y_0 of next-event estimation, z_0 at the sensor) is passed as a one-vertex subpath;
+// pcbpt passes the cached emitter subpath that a pool vertex ends. For s = 0, `hitEmitter` is
+// the emitter that z_{t-1} stands for.
 void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t,
-                  const PathVertex* yLast, const PathVertex* zLast, const Emitter* hitEmitter, MisPath& mis);
+                  const Emitter* hitEmitter, MisPath& mis);
 
 }  // namespace bidir
 }  // namespace lp

@@ -73,6 +73,10 @@ Film::Film(const Properties& props) {
   clear();
 }
 
+float Film::lightImageScale() const {
+  return float(double(size_.x) * size_.y / (double(cropSize_.x) * cropSize_.y));
+}
+
 void Film::setCropWindow(const Vec2i& offset, const Vec2i& size) {
   cropOffset_ = offset;
   cropSize_ = size;

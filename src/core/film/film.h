@@ -51,6 +51,9 @@ class Film : public Object {
   Vec2i size() const { return size_; }             // full film resolution
   Vec2i cropOffset() const { return cropOffset_; }  // rendered window
   Vec2i cropSize() const { return cropSize_; }
+  // Light tracing starts one emitter subpath per rendered pixel, but the sensor's importance is
+  // normalised over the full film: each light-image sample is scaled by full / rendered pixels.
+  float lightImageScale() const;
   const ReconstructionFilter& filter() const { return *filter_; }
   bool isHDR() const { return hdr_; }
   const std::string& typeName() const { return typeName_; }

@@ -18,8 +18,9 @@ class Scene;
 // Where one tile's samples go. Invalid values (NaN, Inf, negative) are dropped and counted.
 class SampleSink {
  public:
-  SampleSink(ImageBlock& block, SplatList& splats, Counters& counters)
-      : block_(block), splats_(splats), counters_(counters) {}
+  // lightImageScale: Film::lightImageScale(), applied to every splat.
+  SampleSink(ImageBlock& block, SplatList& splats, Counters& counters, float lightImageScale)
+      : block_(block), splats_(splats), counters_(counters), lightImageScale_(lightImageScale) {}
   void add(const Point2& raster, const Spectrum& value) {
     if (!isValidRadiance(value)) {
       ++counters_.invalidSamples;
@@ -28,8 +29,10 @@ class SampleSink {
     ++counters_.samples;
     block_.put(raster, value);
   }
-  // A light-tracing contribution anywhere on the film (normalised by 1/spp at the end).
-  void splat(const Point2& raster, const Spectrum& value) {
+  // A light-tracing contribution anywhere on the film (normalised by 1/spp at the end), as the
+  // integrator estimates it for one light path per full-film pixel; the sink applies the crop.
+  void splat(const Point2& raster, const Spectrum& unscaled) {
+    const Spectrum value = unscaled * lightImageScale_;
     if (!isValidRadiance(value)) {
       ++counters_.invalidSamples;
       return;
@@ -44,6 +47,7 @@ class SampleSink {
   ImageBlock& block_;
   SplatList& splats_;
   Counters& counters_;
+  float lightImageScale_;
 };
 
 class Integrator : public Object {

@@ -99,7 +99,7 @@ RenderResult render(Scene& scene, const RenderOptions& options) {
       Sampler& sampler = *samplers.local();
       for (size_t ti = range.begin(); ti != range.end(); ++ti) {
         Tile& tile = tiles[ti];
-        SampleSink sink(tile.block, tile.splats, threadCounters());
+        SampleSink sink(tile.block, tile.splats, threadCounters(), film.lightImageScale());
         for (int y = tile.offset.y; y < tile.offset.y + tile.size.y; ++y)
           for (int x = tile.offset.x; x < tile.offset.x + tile.size.x; ++x) {
             sampler.startPixelSample(Vec2i(x, y), pass);

@@ -79,7 +79,7 @@ PixelEstimate monteCarlo(const lp::Scene& scene, const lp::Vec2i& pixel, long co
   lp::ImageBlock block(pixel, lp::Vec2i(1), &scene.sensor().film().filter());
   lp::SplatList splats;
   lp::Counters counters;
-  lp::SampleSink sink(block, splats, counters);
+  lp::SampleSink sink(block, splats, counters, scene.sensor().film().lightImageScale());
   glm::dvec3 sum(0.0), sumSq(0.0);
   PixelEstimate e;
   for (long i = 0; i < count; ++i) {

@@ -22,7 +22,7 @@ TEST(SampleSink, DropsAndCountsNaNInfinityAndNegativeValues) {
   lp::ImageBlock block({0, 0}, {4, 4}, filter.get());
   lp::SplatList splats;
   lp::Counters counters;
-  lp::SampleSink sink(block, splats, counters);
+  lp::SampleSink sink(block, splats, counters, 1.f);
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   const lp::Point2 px(1.5f, 1.5f);
   sink.add(px, lp::Spectrum(nan, 1.f, 1.f));
@@ -50,6 +50,32 @@ TEST(SampleSink, DropsAndCountsNaNInfinityAndNegativeValues) {
   EXPECT_EQ(counters.invalidSamples, 7u);
   const glm::dvec4 pixel = block.data()[1 * 4 + 1];
   EXPECT_EQ(pixel, glm::dvec4(2.0, 0.0, 3.0, 1.0));
+}
+
+TEST(SampleSink, SplatsCarryTheFilmsLightImageScaleAndPixelSamplesDoNot) {
+  // A 2x2 crop of a 4x4 film: light paths start once per rendered pixel, so each splat counts
+  // for 16 / 4 = 4 full-film light paths.
+  lp::Properties p("hdrfilm");
+  p.setInt("width", 4);
+  p.setInt("height", 4);
+  p.setInt("cropOffsetX", 1);
+  p.setInt("cropOffsetY", 1);
+  p.setInt("cropWidth", 2);
+  p.setInt("cropHeight", 2);
+  auto film = std::dynamic_pointer_cast<lp::Film>(lp::PluginRegistry::instance().create(lp::ObjectKind::Film, "hdrfilm", p));
+  ASSERT_TRUE(film);
+  EXPECT_EQ(film->lightImageScale(), 4.f);
+  auto filter = boxFilter();
+  lp::ImageBlock block({1, 1}, {2, 2}, filter.get());
+  lp::SplatList splats;
+  lp::Counters counters;
+  lp::SampleSink sink(block, splats, counters, film->lightImageScale());
+  sink.splat(lp::Point2(0.5f, 3.5f), lp::Spectrum(1.f, 2.f, 0.f));
+  sink.add(lp::Point2(1.5f, 1.5f), lp::Spectrum(1.f, 2.f, 0.f));
+  ASSERT_EQ(splats.size(), 1u);
+  EXPECT_EQ(splats[0].value, lp::Spectrum(4.f, 8.f, 0.f));
+  EXPECT_EQ(block.data()[size_t(block.border()) * (2 + 2 * block.border()) + block.border()],
+            glm::dvec4(1.0, 2.0, 0.0, 1.0));
 }
 
 TEST(SampleSink, OverflowingEmitterRadianceIsReportedAndThePixelsStayFinite) {

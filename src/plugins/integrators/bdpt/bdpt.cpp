@@ -1,47 +1,56 @@
-#include "bdpt.h"
+// `bdpt`: bidirectional path tracing (Veach and Guibas 1995; Veach's thesis, ch. 10): per pixel
+// sample one sensor subpath and one emitter subpath, then every strategy (s, t) weighted by MIS
+// over all strategies of its path. Everything but the plugin's shape lives in core/bidir.
+#include "core/bidir/path_storage.h"
+#include "core/bidir/strategies.h"
+#include "core/bidir/walk.h"
+#include "core/integrator/integrator.h"
 #include "core/plugin/plugin.h"
 #include "core/scene/scene.h"
-#include <sstream>
 
 namespace lp {
+namespace {
 
-BidirectionalPathTracer::BidirectionalPathTracer(const Properties& props) : options_(readBdptOptions(props)) {}
+class BidirectionalPathTracer final : public Integrator {
+ public:
+  explicit BidirectionalPathTracer(const Properties& props) : options_(bidir::readBidirOptions(props)) {}
 
-void BidirectionalPathTracer::preprocess(const Scene& scene, const Sampler&) {
-  const Film& film = scene.sensor().film();
-  const Vec2i full = film.size(), crop = film.cropSize();
-  splatScale_ = float(double(full.x) * full.y / (double(crop.x) * crop.y));
-  int lengths = options_.strategyMaxDepth;
-  if (options_.maxDepth > 0) lengths = std::min(lengths, options_.maxDepth);
-  images_.configure(film.cropOffset(), crop, options_.strategies ? lengths : 0);
-}
+  void preprocess(const Scene& scene, const Sampler&) override {
+    images_.configure(scene.sensor().film(), options_.strategyImageLength());
+  }
 
-double BidirectionalPathTracer::weight(const bidir::MisVertex* mis, int n, int s, double* counts) const {
-  if (options_.lightImage) return bidir::misWeight(mis, n, s, nullptr, options_.heuristic);
-  for (int i = 0; i <= n; ++i) counts[i] = 1.0;
-  counts[n - 1] = 0.0;  // t = 1 is not sampled
-  return bidir::misWeight(mis, n, s, counts, options_.heuristic);
-}
+  void renderSample(const Scene& scene, const Vec2i& pixel, Sampler& sampler, SampleSink& sink) const override {
+    using namespace bidir;
+    PathStorage& store = threadPathStorage();
+    const Point2 raster = Point2(pixel) + sampler.next2D();
+    Ray ray;
+    const Spectrum sensorWeight = scene.sensor().sampleRay(raster, sampler.next2D(), ray);
+    Subpaths paths;
+    paths.z = store.sensor;
+    paths.nz = traceSensorPath(scene, ray, sensorWeight, sampler, {options_.sensorVertices(), options_.rrDepth},
+                               store.sensor);
+    paths.y = store.emitter;
+    paths.ny = traceEmitterPath(scene, sampler, {options_.emitterVertices(), options_.rrDepth}, store.emitter);
+    MisPath mis{store.mis, 0};
+    StrategyRecorder recorder(options_, images_, sink, store.counts);
+    runStrategies(scene, paths, raster, sampler, options_, StrategySet::All, mis, recorder);
+    sink.add(raster, recorder.pixelValue());
+  }
 
-std::string BidirectionalPathTracer::toString() const {
-  std::ostringstream os;
-  os << "bdpt[maxDepth=" << options_.maxDepth << ", rrDepth=" << options_.rrDepth
-     << ", lightImage=" << (options_.lightImage ? "true" : "false")
-     << ", sampleDirect=" << (options_.sampleDirect ? "true" : "false")
-     << ", misHeuristic=" << bidir::misHeuristicName(options_.heuristic) << (options_.innerOnly ? ", inner" : "")
-     << (options_.strategies ? ", strategies" : "") << "]";
-  return os.str();
-}
+  std::vector<std::pair<std::string, std::string>> parameters() const override { return options_.parameters(); }
+  std::vector<std::pair<std::string, Image>> extraImages(uint32_t passes) const override {
+    return images_.images(passes);
+  }
+  std::string toString() const override { return "bdpt[" + options_.describe() + "]"; }
 
+ private:
+  bidir::BidirOptions options_;
+  bidir::StrategyImages images_;
+};
+
+}  // namespace
 }  // namespace lp
 
 LP_EXPORT_PLUGIN(integrator, "bdpt", lp::BidirectionalPathTracer,
                  "Bidirectional path tracer: every strategy (s, t), combined by multiple importance sampling.\n"
-                 "- maxDepth (integer, -1): longest path in segments; 1 = emitters seen directly, -1 = unbounded\n"
-                 "- rrDepth (integer, 5): path depth from which Russian roulette starts (both subpaths)\n"
-                 "- lightImage (boolean, true): connect emitter subpaths to the sensor (t = 1, splatted)\n"
-                 "- sampleDirect (boolean, true): s = 1 by direct emitter sampling instead of the emitter subpath\n"
-                 "- misHeuristic (string, balance): balance or power\n"
-                 "- strategies (boolean, false): write per-(s, t) weighted and unweighted images\n"
-                 "- strategyMaxDepth (integer, 5): longest path length with per-strategy images\n"
-                 "- inner (boolean, false): keep only strategies with s >= 2 and t >= 2 (weights over all)")
+                 LP_BIDIR_OPTIONS_DOC)

@@ -1,12 +1,14 @@
-#include "strategy_images.h"
+#include "core/bidir/strategy_images.h"
 #include <cmath>
 
 namespace lp {
+namespace bidir {
 
-void StrategyImages::configure(const Vec2i& cropOffset, const Vec2i& cropSize, int maxLength) {
-  offset_ = cropOffset;
-  size_ = cropSize;
+void StrategyImages::configure(const Film& film, int maxLength) {
+  offset_ = film.cropOffset();
+  size_ = film.cropSize();
   maxLength_ = maxLength;
+  splatScale_ = film.lightImageScale();
   buffers_.clear();
 }
 
@@ -19,7 +21,10 @@ int StrategyImages::strategyIndex(int s, int t) const {
 }
 int StrategyImages::strategyCount() const { return (maxLength_ + 1) * (maxLength_ + 2) / 2 - 1; }
 
-void StrategyImages::add(int s, int t, const Point2& raster, const Spectrum& weighted, const Spectrum& unweighted) const {
+void StrategyImages::add(int s, int t, const Point2& raster, const Spectrum& weightedValue,
+                         const Spectrum& unweightedValue, bool splat) const {
+  const Spectrum weighted = splat ? weightedValue * splatScale_ : weightedValue;
+  const Spectrum unweighted = splat ? unweightedValue * splatScale_ : unweightedValue;
   const int idx = strategyIndex(s, t);
   if (idx < 0) return;
   const int x = int(std::floor(raster.x)) - offset_.x, y = int(std::floor(raster.y)) - offset_.y;
@@ -60,4 +65,5 @@ std::vector<std::pair<std::string, Image>> StrategyImages::images(uint32_t passe
   return out;
 }
 
+}  // namespace bidir
 }  // namespace lp

@@ -1,0 +1,75 @@
+#include "core/bidir/strategies.h"
+#include "core/emitter/emitter.h"
+#include "core/scene/scene.h"
+
+namespace lp {
+namespace bidir {
+
+const double* StrategyCounts::fill(int n, double* counts) const {
+  if (lightImage) return nullptr;
+  for (int i = 0; i <= n; ++i) counts[i] = 1.0;
+  counts[n - 1] = 0.0;  // s = n - 1 is t = 1
+  return counts;
+}
+
+StrategyRecorder::StrategyRecorder(const BidirOptions& options, const StrategyImages& images, SampleSink& sink,
+                                   double* countScratch)
+    : options_(options), images_(images), sink_(sink), countScratch_(countScratch) {
+  counts_.lightImage = options.lightImage;
+}
+
+void StrategyRecorder::record(int s, int t, const Spectrum& value, const MisPath& mis, const Point2& raster,
+                              bool splat) {
+  if (isBlack(value)) return;  // the connection functions fill `mis` for every non-black sample
+  const double w = misWeight(mis.vertices, mis.n, s, counts_.fill(mis.n, countScratch_), options_.heuristic);
+  const Spectrum weighted = value * float(w);
+  const bool keep = !options_.innerOnly || (s >= 2 && t >= 2);
+  if (keep) {
+    if (splat) sink_.splat(raster, weighted);
+    else pixel_ += weighted;
+  }
+  if (images_.enabled()) images_.add(s, t, raster, keep ? weighted : Spectrum(0.f), value, splat);
+}
+
+void runStrategies(const Scene& scene, const Subpaths& paths, const Point2& raster, Sampler& sampler,
+                   const BidirOptions& options, StrategySet which, MisPath& mis, StrategyRecorder& out) {
+  const PathVertex* z = paths.z;
+  const PathVertex* y = paths.y;
+  const int nz = paths.nz, ny = paths.ny;
+  const int maxLength = options.maxLength();
+  for (int t = 2; t <= nz; ++t) {
+    const PathVertex& C = z[t - 1];
+    // s = 0: the sensor subpath found an emitter by itself.
+    if (C.kind == VertexKind::Environment) {
+      for (const Emitter* e : scene.infiniteEmitters())
+        out.record(0, t, connectEmitterHit(scene, z, t, *e, mis), mis, raster, false);
+    } else if (C.emitter) {
+      out.record(0, t, connectEmitterHit(scene, z, t, *C.emitter, mis), mis, raster, false);
+    }
+    if (C.kind != VertexKind::Surface) continue;
+    // s = 1: next-event estimation; without sampleDirect, the emitter subpath's own y_0 (its
+    // point on a surface emitter, or a direct sample of the emitter it chose when that has no
+    // surface), so that each emitter is estimated exactly once, with the walk's selection pmf.
+    if (t <= maxLength) {
+      Spectrum value(0.f);
+      if (options.sampleDirect) value = connectDirect(scene, z, t, sampler, mis);
+      else if (ny >= 1 && y[0].emitter->isOnSurface()) value = connectVertices(scene, y, 1, z, t, mis);
+      else if (ny >= 1) value = connectDirect(scene, z, t, sampler, mis, y[0].emitter);
+      out.record(1, t, value, mis, raster, false);
+    }
+    // s >= 2: connect the two subpaths' end vertices.
+    if (which == StrategySet::All)
+      for (int s = 2; s <= ny && s + t - 1 <= maxLength; ++s)
+        out.record(s, t, connectVertices(scene, y, s, z, t, mis), mis, raster, false);
+  }
+  // t = 1: light tracing into the light image.
+  if (options.lightImage)
+    for (int s = 1; s <= ny && s <= maxLength; ++s) {
+      Point2 where;
+      const Spectrum value = connectSensor(scene, y, s, sampler, where, mis);
+      out.record(s, 1, value, mis, where, true);
+    }
+}
+
+}  // namespace bidir
+}  // namespace lp

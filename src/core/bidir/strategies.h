@@ -1,0 +1,63 @@
+// The strategies (s, t) of one pixel sample of a bidirectional integrator, shared by bdpt and
+// pcbpt: the loop over one sensor subpath and one emitter subpath (Veach's thesis, ch. 10),
+// and what happens to each strategy's sample: its MIS weight over all strategies of its path,
+// the inner-path filter, the film, and the per-strategy debug images.
+#pragma once
+#include "core/bidir/connect.h"
+#include "core/bidir/options.h"
+#include "core/bidir/strategy_images.h"
+#include "core/integrator/integrator.h"
+
+namespace lp {
+namespace bidir {
+
+// Per-strategy sample counts c_s of the MIS weights (mis.h) that a configuration implies.
+struct StrategyCounts {
+  bool lightImage = true;  // without the light image, t = 1 takes no samples (c = 0)
+  // c_0 .. c_n for a path of n vertices, written into `scratch` (n + 1 entries); nullptr when
+  // every count is one, which misWeight reads as the plain balance (or power) heuristic.
+  const double* fill(int n, double* scratch) const;
+};
+
+// Takes the samples of one pixel sample's strategies.
+class StrategyRecorder {
+ public:
+  StrategyRecorder(const BidirOptions& options, const StrategyImages& images, SampleSink& sink, double* countScratch);
+  // The unweighted sample f / p of strategy (s, t) (black: no path; otherwise `mis` holds its
+  // path), at film position `raster`; splat: a light-image sample (t = 1) anywhere on the film.
+  void record(int s, int t, const Spectrum& value, const MisPath& mis, const Point2& raster, bool splat);
+  // The weighted samples kept for the pixel itself (not splatted).
+  const Spectrum& pixelValue() const { return pixel_; }
+
+ private:
+  const BidirOptions& options_;
+  const StrategyImages& images_;
+  SampleSink& sink_;
+  double* countScratch_;
+  StrategyCounts counts_;
+  Spectrum pixel_{0.f};
+};
+
+// Which strategies runStrategies evaluates.
+enum class StrategySet : uint8_t {
+  All,       // every (s, t): bdpt
+  Boundary,  // only s < 2 or t < 2 (emitter hits, next-event estimation, light tracing): pcbpt,
+             // which makes the s >= 2, t >= 2 connections itself
+};
+
+// One sensor subpath z_0 .. z_{nz-1} and one emitter subpath y_0 .. y_{ny-1} of the same sample.
+struct Subpaths {
+  const PathVertex* z = nullptr;
+  int nz = 0;
+  const PathVertex* y = nullptr;
+  int ny = 0;
+};
+
+// Evaluates the strategies of `which` with s + t - 1 <= maxDepth and hands each sample to
+// `out`; `raster` is the pixel sample's film position. The order of the sampler's draws is
+// fixed (t = 2 .. nz with s = 0, 1, 2, ..., then t = 1), so images are reproducible.
+void runStrategies(const Scene& scene, const Subpaths& paths, const Point2& raster, Sampler& sampler,
+                   const BidirOptions& options, StrategySet which, MisPath& mis, StrategyRecorder& out);
+
+}  // namespace bidir
+}  // namespace lp
