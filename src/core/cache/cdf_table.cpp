@@ -1,0 +1,41 @@
+#include "core/cache/cdf_table.h"
+#include <cmath>
+
+namespace lp {
+namespace cache {
+
+void CdfTable::reset(size_t rows, size_t poolSize) {
+  rows_ = rows;
+  pool_ = poolSize;
+  cdf_.assign(rows * poolSize, 0);
+  empty_.assign(rows, 1);
+}
+
+void CdfTable::setRow(size_t r, const float* w) {
+  double total = 0.0;
+  for (size_t j = 0; j < pool_; ++j)
+    if (w[j] > 0.f && std::isfinite(w[j])) total += double(w[j]);
+  uint16_t* row = cdf_.data() + r * pool_;
+  if (!(total > 0.0) || !std::isfinite(total)) {
+    empty_[r] = 1;
+    return;
+  }
+  // Rounded running sums: monotone, and the last entry is exactly Scale.
+  double running = 0.0;
+  for (size_t j = 0; j < pool_; ++j) {
+    if (w[j] > 0.f && std::isfinite(w[j])) running += double(w[j]);
+    row[j] = uint16_t(std::lround(std::min(1.0, running / total) * Scale));
+  }
+  row[pool_ - 1] = uint16_t(Scale);
+  empty_[r] = 0;
+}
+
+double CdfTable::cdf(size_t r, size_t j) const {
+  if (j == 0) return 0.0;
+  if (j >= pool_) return 1.0;
+  if (empty_[r]) return double(j) / double(pool_);
+  return double(cdf_[r * pool_ + j - 1]) * (1.0 / Scale);
+}
+
+}  // namespace cache
+}  // namespace lp

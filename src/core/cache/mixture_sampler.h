@@ -1,0 +1,44 @@
+// Sampling the interpolated connection distribution of PCBPT (Popov et al., "Probabilistic
+// Connections for Bidirectional Path Tracing", EGSR 2015; the thesis, sec. 4.2 and Alg. 4.2):
+//   q(j) = (1 - u) * sum_k w_k pmf_k(j) + u / P
+// over a pool of P cached emitter vertices, where pmf_k is the distribution of the k-th nearest
+// importance-cache record and u the defensive uniform share. The uniform share is what keeps
+// the estimator unbiased: a pool vertex that the query point sees but every nearby record saw as
+// occluded would otherwise have q(j) = 0 and its contribution would be lost (PCBPT notes).
+// Sampling inverts the mixture's CDF Q(j) = (1 - u) sum_k w_k F_k(j) + u j / P by a binary
+// search that evaluates the k CDFs only at the probed indices ("lazy" search, thesis sec. 4.2):
+// no per-query array. q(j) = Q(j + 1) - Q(j) with the same arithmetic, so the probability used
+// in the estimator is exactly that of the draw.
+#pragma once
+#include "core/cache/cdf_table.h"
+#include <cstddef>
+
+namespace lp {
+namespace cache {
+
+constexpr int MaxNeighbours = 32;
+
+class ConnectionMixture {
+ public:
+  // `rows`: the k records' rows of `table`; `weights`: their interpolation weights (summing to
+  // one; copied); `uniformShare` in [0, 1]. k = 0 gives the uniform distribution.
+  ConnectionMixture(const CdfTable& table, const size_t* rows, const double* weights, int k, double uniformShare);
+
+  // The index j with Q(j) <= xi < Q(j + 1), for xi in [0, 1); `q` receives q(j).
+  size_t sample(double xi, double& q) const;
+  // q(j) of any pool index.
+  double pmf(size_t j) const { return cdf(j + 1) - cdf(j); }
+  // Q(j), j = 0 .. P: Q(0) = 0, Q(P) = 1 exactly.
+  double cdf(size_t j) const;
+
+ private:
+  const CdfTable& table_;
+  size_t rows_[MaxNeighbours];
+  double weights_[MaxNeighbours];
+  int k_;
+  double uniform_;
+  size_t pool_;
+};
+
+}  // namespace cache
+}  // namespace lp

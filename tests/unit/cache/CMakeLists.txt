@@ -1,0 +1,1 @@
+lp_add_test(cache_record_index_test LABELS unit SOURCES record_index_test.cpp)
