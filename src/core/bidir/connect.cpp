@@ -59,12 +59,6 @@ Spectrum connectEmitterHit(const Scene& scene, const PathVertex* z, int t, const
   return C.beta * Le;
 }
 
-namespace {
-bool canScatterSmoothly(const PathVertex& v) {
-  return v.kind == VertexKind::Surface && v.bsdf && v.bsdf->hasSmoothLobe();
-}
-}  // namespace
-
 Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& sampler, MisPath& mis,
                        const Emitter* chosen) {
   mis.n = 0;

@@ -7,6 +7,7 @@
 #pragma once
 #include "core/bidir/mis.h"
 #include "core/bidir/vertex.h"
+#include "core/bsdf/bsdf.h"
 #include "core/sampler/sampler.h"
 
 namespace lp {
@@ -14,6 +15,12 @@ namespace lp {
 class Scene;
 
 namespace bidir {
+
+// Whether a connection may end at walk vertex v: a surface that scatters through a smooth lobe
+// (a delta lobe cannot be joined deterministically).
+inline bool canScatterSmoothly(const PathVertex& v) {
+  return v.kind == VertexKind::Surface && v.bsdf && v.bsdf->hasSmoothLobe();
+}
 
 // Room for the MIS view of one full path. Every function below that returns a non-black
 // sample has filled it for that sample's path.

@@ -6,17 +6,15 @@ namespace lp {
 namespace bidir {
 
 const double* StrategyCounts::fill(int n, double* counts) const {
-  if (lightImage) return nullptr;
-  for (int i = 0; i <= n; ++i) counts[i] = 1.0;
-  counts[n - 1] = 0.0;  // s = n - 1 is t = 1
+  if (lightImage && innerCount == 1.0) return nullptr;
+  for (int s = 0; s <= n; ++s) counts[s] = (s >= 2 && n - s >= 2) ? innerCount : 1.0;
+  if (!lightImage) counts[n - 1] = 0.0;  // s = n - 1 is t = 1
   return counts;
 }
 
-StrategyRecorder::StrategyRecorder(const BidirOptions& options, const StrategyImages& images, SampleSink& sink,
-                                   double* countScratch)
-    : options_(options), images_(images), sink_(sink), countScratch_(countScratch) {
-  counts_.lightImage = options.lightImage;
-}
+StrategyRecorder::StrategyRecorder(const BidirOptions& options, const StrategyCounts& counts,
+                                   const StrategyImages& images, SampleSink& sink, double* countScratch)
+    : options_(options), images_(images), sink_(sink), counts_(counts), countScratch_(countScratch) {}
 
 void StrategyRecorder::record(int s, int t, const Spectrum& value, const MisPath& mis, const Point2& raster,
                               bool splat) {

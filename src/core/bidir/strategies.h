@@ -14,6 +14,7 @@ namespace bidir {
 // Per-strategy sample counts c_s of the MIS weights (mis.h) that a configuration implies.
 struct StrategyCounts {
   bool lightImage = true;  // without the light image, t = 1 takes no samples (c = 0)
+  double innerCount = 1.0; // c_s of the strategies with s >= 2 and t >= 2
   // c_0 .. c_n for a path of n vertices, written into `scratch` (n + 1 entries); nullptr when
   // every count is one, which misWeight reads as the plain balance (or power) heuristic.
   const double* fill(int n, double* scratch) const;
@@ -22,7 +23,8 @@ struct StrategyCounts {
 // Takes the samples of one pixel sample's strategies.
 class StrategyRecorder {
  public:
-  StrategyRecorder(const BidirOptions& options, const StrategyImages& images, SampleSink& sink, double* countScratch);
+  StrategyRecorder(const BidirOptions& options, const StrategyCounts& counts, const StrategyImages& images,
+                   SampleSink& sink, double* countScratch);
   // The unweighted sample f / p of strategy (s, t) (black: no path; otherwise `mis` holds its
   // path), at film position `raster`; splat: a light-image sample (t = 1) anywhere on the film.
   void record(int s, int t, const Spectrum& value, const MisPath& mis, const Point2& raster, bool splat);
@@ -33,8 +35,8 @@ class StrategyRecorder {
   const BidirOptions& options_;
   const StrategyImages& images_;
   SampleSink& sink_;
+  const StrategyCounts counts_;
   double* countScratch_;
-  StrategyCounts counts_;
   Spectrum pixel_{0.f};
 };
 

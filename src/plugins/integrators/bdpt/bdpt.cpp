@@ -32,7 +32,7 @@ class BidirectionalPathTracer final : public Integrator {
     paths.y = store.emitter;
     paths.ny = traceEmitterPath(scene, sampler, {options_.emitterVertices(), options_.rrDepth}, store.emitter);
     MisPath mis{store.mis, 0};
-    StrategyRecorder recorder(options_, images_, sink, store.counts);
+    StrategyRecorder recorder(options_, StrategyCounts{options_.lightImage}, images_, sink, store.counts);
     runStrategies(scene, paths, raster, sampler, options_, StrategySet::All, mis, recorder);
     sink.add(raster, recorder.pixelValue());
   }

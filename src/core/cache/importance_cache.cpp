@@ -1,0 +1,129 @@
+#include "core/cache/importance_cache.h"
+#include "core/accel/ray_offset.h"
+#include "core/bidir/connect.h"
+#include "core/scene/scene.h"
+#include <chrono>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+namespace lp {
+namespace cache {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Sampler streams of the cache, apart from every pixel's and from each other.
+constexpr uint64_t EmitterStream = 0x7063627074000001ULL, SensorStream = 0x7063627074000002ULL,
+                   JitterStream = 0x7063627074000003ULL;
+uint64_t streamIndex(uint32_t pass, size_t i) { return (uint64_t(pass) << 32) | uint64_t(i); }
+
+// The record's weight for one pool vertex: the luminance of the connection's throughput
+// without the record path's own prefix, times visibility (thesis, eq. 3.6: only this part of
+// the full path's contribution depends on the choice of the emitter subpath).
+float connectionWeight(const Scene& scene, const bidir::PathVertex& L, const bidir::PathVertex& R, bool recordBsdf,
+                       uint64_t& shadowRays) {
+  const Vec3 d = R.p() - L.p();
+  const float dist2 = glm::dot(d, d);
+  if (!(dist2 > 0.f)) return 0.f;
+  const Vec3 dir = d / std::sqrt(dist2);
+  const Vec3 woL = L.si.toLocal(dir), woR = R.si.toLocal(-dir);
+  Spectrum v = L.beta * L.bsdf->eval(L.si, L.si.wi, woL, TransportMode::Importance) *
+               (std::abs(Frame::cosTheta(woL)) * std::abs(Frame::cosTheta(woR)) / dist2);
+  if (recordBsdf) v *= R.bsdf->eval(R.si, R.si.wi, woR, TransportMode::Radiance);
+  const float w = luminance(v);
+  if (!(w > 0.f) || !std::isfinite(w)) return 0.f;
+  ++shadowRays;
+  if (scene.occluded(spawnRayBetween(L.p(), L.ng(), R.p(), R.ng()))) return 0.f;
+  return w;
+}
+
+}  // namespace
+
+void ImportanceCache::build(const Scene& scene, const Sampler& prototype, uint32_t pass, const CacheSettings& s) {
+  settings_ = s;
+  stats_ = CacheStats{};
+  tbb::enumerable_thread_specific<std::unique_ptr<Sampler>> samplers([&] { return prototype.clone(); });
+  const int walkCapacity = std::max(s.sensorWalk.maxVertices, s.emitterWalk.maxVertices);
+  tbb::enumerable_thread_specific<std::vector<bidir::PathVertex>> walks([&] {
+    return std::vector<bidir::PathVertex>(size_t(walkCapacity));
+  });
+
+  // 1. M emitter subpaths and their connectable vertices.
+  auto t0 = Clock::now();
+  const size_t M = size_t(std::max(1, s.emitterPaths));
+  pool_.reset(M);
+  tbb::parallel_for(size_t(0), M, [&](size_t m) {
+    Sampler& sampler = *samplers.local();
+    std::vector<bidir::PathVertex>& walk = walks.local();
+    sampler.startStream(EmitterStream, streamIndex(pass, m));
+    pool_.setPath(m, walk.data(), bidir::traceEmitterPath(scene, sampler, s.emitterWalk, walk.data()));
+  });
+  pool_.collect();
+  stats_.emitterSeconds = secondsSince(t0);
+
+  // 2. C sensor subpaths from pixels spread evenly over the rendered window (one random offset
+  // per pass shifts the whole regular pattern); every connectable vertex with t >= 2 is a record.
+  t0 = Clock::now();
+  const Film& film = scene.sensor().film();
+  const Vec2i off = film.cropOffset(), size = film.cropSize();
+  const size_t pixels = size_t(size.x) * size_t(size.y);
+  const size_t C = std::max<size_t>(1, size_t(std::llround(s.cacheRatio * double(pixels))));
+  Sampler& jitterSampler = *samplers.local();
+  jitterSampler.startStream(JitterStream, pass);
+  const double jitter = jitterSampler.next1D();
+  std::vector<std::vector<bidir::PathVertex>> perPath(C);
+  tbb::parallel_for(size_t(0), C, [&](size_t i) {
+    Sampler& sampler = *samplers.local();
+    std::vector<bidir::PathVertex>& walk = walks.local();
+    sampler.startStream(SensorStream, streamIndex(pass, i));
+    const size_t idx = std::min(pixels - 1, size_t((double(i) + jitter) * double(pixels) / double(C)));
+    const Point2 raster(float(off.x + int(idx % size_t(size.x))) + sampler.next1D(),
+                        float(off.y + int(idx / size_t(size.x))) + sampler.next1D());
+    Ray ray;
+    const Spectrum weight = scene.sensor().sampleRay(raster, sampler.next2D(), ray);
+    if (isBlack(weight)) return;
+    const int n = bidir::traceSensorPath(scene, ray, weight, sampler, s.sensorWalk, walk.data());
+    for (int t = 2; t <= n; ++t)
+      if (bidir::canScatterSmoothly(walk[size_t(t - 1)])) perPath[i].push_back(walk[size_t(t - 1)]);
+  });
+  std::vector<bidir::PathVertex> recordVertices;
+  for (const auto& p : perPath) recordVertices.insert(recordVertices.end(), p.begin(), p.end());
+  stats_.sensorSeconds = secondsSince(t0);
+
+  // 3. One distribution per record over the pool (each row depends on its record alone).
+  t0 = Clock::now();
+  const size_t R = recordVertices.size(), P = pool_.size();
+  cdfs_.reset(P > 0 ? R : 0, P);
+  tbb::enumerable_thread_specific<std::vector<float>> rowWeights([&] { return std::vector<float>(P); });
+  tbb::enumerable_thread_specific<uint64_t> rays(0);
+  if (P > 0)
+    tbb::parallel_for(size_t(0), R, [&](size_t r) {
+      std::vector<float>& w = rowWeights.local();
+      uint64_t traced = 0;
+      for (size_t j = 0; j < P; ++j) w[j] = connectionWeight(scene, pool_.end(j), recordVertices[r], s.recordBsdf, traced);
+      rays.local() += traced;
+      cdfs_.setRow(r, w.data());
+    });
+  std::vector<CacheRecord> records(R);
+  for (size_t r = 0; r < R; ++r) records[r] = CacheRecord{recordVertices[r].p(), recordVertices[r].ng()};
+  records_.build(std::move(records));
+  stats_.cdfSeconds = secondsSince(t0);
+
+  for (uint64_t n : rays) stats_.shadowRays += n;
+  stats_.records = R;
+  stats_.poolVertices = P;
+  stats_.bytes = cdfs_.bytes() + records_.bytes() + pool_.bytes();
+}
+
+ConnectionMixture ImportanceCache::mixtureAt(const Point3& p, size_t* rows, double* weights) const {
+  float d2[MaxNeighbours];
+  const int k = records_.nearest(p, std::min(settings_.knn, MaxNeighbours), rows, d2);
+  for (int i = 0; i < k; ++i) weights[i] = 1.0 / double(k);
+  return ConnectionMixture(cdfs_, rows, weights, k, settings_.uniformShare);
+}
+
+}  // namespace cache
+}  // namespace lp

@@ -1,0 +1,64 @@
+// The importance cache of one PCBPT pass (Popov et al. 2015; the thesis, sec. 4.2, Alg. 4.1):
+// M cached emitter subpaths and their pool of connectable vertices (emitter_pool.h), records at
+// the vertices t >= 2 of C sensor subpaths from pixels spread evenly over the rendered window,
+// and per record a distribution over the pool proportional to the luminance of
+//   (pool-vertex throughput) x (its BSDF towards the record) x G x visibility
+// [x the record's own BSDF towards the pool vertex, with recordBsdf]. Query points get the
+// mixture of their k nearest records' distributions plus a uniform share (mixture_sampler.h).
+// Shared code: it knows nothing of any plugin and reads no parameters itself.
+#pragma once
+#include "core/bidir/walk.h"
+#include "core/cache/cdf_table.h"
+#include "core/cache/emitter_pool.h"
+#include "core/cache/mixture_sampler.h"
+#include "core/cache/record_index.h"
+
+namespace lp {
+
+class Scene;
+class Sampler;
+
+namespace cache {
+
+struct CacheSettings {
+  int emitterPaths = 100;     // M
+  double cacheRatio = 0.04;   // C = cacheRatio x rendered pixels
+  int knn = 6;                // records per query
+  double uniformShare = 0.25; // u
+  bool recordBsdf = false;    // include the record's BSDF in its distribution
+  bidir::WalkLimits sensorWalk, emitterWalk;
+};
+
+// What one build did, for the statistics block and the EXR header.
+struct CacheStats {
+  size_t records = 0, poolVertices = 0, bytes = 0;
+  uint64_t shadowRays = 0;
+  double emitterSeconds = 0, sensorSeconds = 0, cdfSeconds = 0;
+};
+
+class ImportanceCache {
+ public:
+  // Rebuilds the cache for `pass`; every random number comes from `prototype`'s streams keyed
+  // by (pass, path index, seed), and each record's distribution depends on that record only,
+  // so the cache is the same for any thread count.
+  void build(const Scene& scene, const Sampler& prototype, uint32_t pass, const CacheSettings& settings);
+
+  // Whether probabilistic connections can be made at all (some record and some pool vertex).
+  bool usable() const { return records_.size() > 0 && !pool_.empty(); }
+  const EmitterPool& pool() const { return pool_; }
+  const CacheStats& stats() const { return stats_; }
+
+  // The connection distribution at query point p: its knn nearest records, equally weighted,
+  // mixed with the uniform share. `rows` and `weights` are the caller's scratch (MaxNeighbours).
+  ConnectionMixture mixtureAt(const Point3& p, size_t* rows, double* weights) const;
+
+ private:
+  CacheSettings settings_;
+  EmitterPool pool_;
+  RecordIndex records_;
+  CdfTable cdfs_;
+  CacheStats stats_;
+};
+
+}  // namespace cache
+}  // namespace lp

@@ -1,0 +1,161 @@
+// `pcbpt`: Probabilistic Connections for Bidirectional Path Tracing (Popov, Ramamoorthi, Durand,
+// Drettakis, EGSR 2015), as the thesis's Algorithms 4.1 and 4.2 put it: per pass an importance
+// cache (core/cache); per pixel sample the strategies with s < 2 or t < 2 exactly as bdpt makes
+// them, with the pixel's own emitter subpath, and for every sensor vertex with t >= 2, K
+// connections to cached emitter vertices drawn from the cache's interpolated distribution q,
+// each adding w * f / (K * M * q(j) * p) (thesis, eq. 3.4). MIS: the modified balance heuristic
+// (eq. 3.7, 3.8) through per-strategy sample counts; the weights ignore q (thesis, sec. 3.3).
+#include "core/bidir/path_storage.h"
+#include "core/bidir/strategies.h"
+#include "core/bidir/walk.h"
+#include "core/cache/importance_cache.h"
+#include "core/integrator/integrator.h"
+#include "core/log.h"
+#include "core/plugin/plugin.h"
+#include "core/scene/scene.h"
+#include <sstream>
+
+namespace lp {
+namespace {
+
+class ProbabilisticConnections final : public Integrator {
+ public:
+  explicit ProbabilisticConnections(const Properties& props) : options_(bidir::readBidirOptions(props)) {
+    cache::CacheSettings& c = settings_;
+    c.emitterPaths = int(props.getInt("emitterPaths", 100));
+    connections_ = int(props.getInt("connections", 10));
+    c.cacheRatio = props.getFloat("cacheRatio", 0.04f);
+    c.knn = int(props.getInt("knn", 6));
+    c.uniformShare = props.getFloat("uniformShare", 0.25f);
+    c.recordBsdf = props.getBool("recordBsdf", false);
+    misCounts_ = props.getString("misCounts", "correlated");
+    if (c.emitterPaths < 1) props.fail("emitterPaths", "must be at least 1");
+    if (connections_ < 1) props.fail("connections", "must be at least 1");
+    if (!(c.cacheRatio > 0.0 && c.cacheRatio <= 1.0)) props.fail("cacheRatio", "must lie in (0, 1]");
+    if (c.knn < 1 || c.knn > cache::MaxNeighbours)
+      props.fail("knn", "must lie between 1 and " + std::to_string(cache::MaxNeighbours));
+    if (!(c.uniformShare >= 0.0 && c.uniformShare < 1.0)) props.fail("uniformShare", "must lie in [0, 1)");
+    if (c.uniformShare == 0.0)
+      logWarning(props.location("uniformShare"),
+                 "uniformShare = 0: emitter vertices that every nearby cache record saw as occluded can never be "
+                 "connected to, so the image may lose energy (biased)");
+    // correlated: eq. 3.7 and 3.8 with one uncorrelated sample per strategy and pass, which is
+    // all counts one (eq. 4.1); uncorrelated: the M cached subpaths counted as M independent
+    // samples of each strategy s >= 2, t >= 2 (the ordinary balance heuristic's N_i).
+    if (misCounts_ != "correlated" && misCounts_ != "uncorrelated")
+      props.fail("misCounts", "must be \"correlated\" or \"uncorrelated\", not \"" + misCounts_ + "\"");
+    counts_.lightImage = options_.lightImage;
+    counts_.innerCount = misCounts_ == "uncorrelated" ? double(c.emitterPaths) : 1.0;
+    c.sensorWalk = {options_.sensorVertices(), options_.rrDepth};
+    c.emitterWalk = {options_.emitterVertices(), options_.rrDepth};
+  }
+
+  void preprocess(const Scene& scene, const Sampler&) override {
+    images_.configure(scene.sensor().film(), options_.strategyImageLength());
+    warnedUnusable_ = false;
+  }
+
+  void beginPass(const Scene& scene, uint32_t pass, const Sampler& prototype) override {
+    cache_.build(scene, prototype, pass, settings_);
+    if (!cache_.usable() && !warnedUnusable_) {
+      warnedUnusable_ = true;
+      logInfo(std::string("pcbpt: the importance cache has ") +
+              (cache_.stats().records == 0 ? "no record (no sensor vertex t >= 2 that can be connected)"
+                                           : "no emitter vertex s >= 2 that can be connected") +
+              "; such passes use the bdpt strategies alone");
+    }
+  }
+
+  void renderSample(const Scene& scene, const Vec2i& pixel, Sampler& sampler, SampleSink& sink) const override {
+    using namespace bidir;
+    PathStorage& store = threadPathStorage();
+    const Point2 raster = Point2(pixel) + sampler.next2D();
+    Ray ray;
+    const Spectrum sensorWeight = scene.sensor().sampleRay(raster, sampler.next2D(), ray);
+    Subpaths paths;
+    paths.z = store.sensor;
+    paths.nz = traceSensorPath(scene, ray, sensorWeight, sampler, settings_.sensorWalk, store.sensor);
+    paths.y = store.emitter;
+    paths.ny = traceEmitterPath(scene, sampler, settings_.emitterWalk, store.emitter);
+    MisPath mis{store.mis, 0};
+    StrategyRecorder recorder(options_, counts_, images_, sink, store.counts);
+    const bool cached = cache_.usable();
+    runStrategies(scene, paths, raster, sampler, options_, cached ? StrategySet::Boundary : StrategySet::All, mis,
+                  recorder);
+    if (cached) connectThroughCache(scene, paths, raster, sampler, mis, recorder);
+    sink.add(raster, recorder.pixelValue());
+  }
+
+  std::vector<std::pair<std::string, std::string>> parameters() const override {
+    auto p = options_.parameters();
+    p.insert(p.end(), {{"emitterPaths", std::to_string(settings_.emitterPaths)},
+                       {"connections", std::to_string(connections_)},
+                       {"cacheRatio", std::to_string(settings_.cacheRatio)},
+                       {"knn", std::to_string(settings_.knn)},
+                       {"uniformShare", std::to_string(settings_.uniformShare)},
+                       {"recordBsdf", settings_.recordBsdf ? "true" : "false"},
+                       {"misCounts", misCounts_}});
+    return p;
+  }
+  std::vector<std::pair<std::string, Image>> extraImages(uint32_t passes) const override {
+    return images_.images(passes);
+  }
+  std::string toString() const override {
+    std::ostringstream os;
+    os << "pcbpt[" << options_.describe() << ", emitterPaths=" << settings_.emitterPaths
+       << ", connections=" << connections_ << ", cacheRatio=" << settings_.cacheRatio << ", knn=" << settings_.knn
+       << ", uniformShare=" << settings_.uniformShare << (settings_.recordBsdf ? ", recordBsdf" : "")
+       << ", misCounts=" << misCounts_ << "]";
+    return os.str();
+  }
+
+ private:
+  // Algorithm 4.2: K probabilistic connections at every sensor vertex z_{t-1}, t >= 2.
+  void connectThroughCache(const Scene& scene, const bidir::Subpaths& paths, const Point2& raster, Sampler& sampler,
+                           bidir::MisPath& mis, bidir::StrategyRecorder& out) const {
+    const cache::EmitterPool& pool = cache_.pool();
+    const int maxLength = options_.maxLength();
+    const double norm = 1.0 / (double(connections_) * double(settings_.emitterPaths));
+    size_t rows[cache::MaxNeighbours];
+    double weights[cache::MaxNeighbours];
+    for (int t = 2; t <= paths.nz && t + 1 <= maxLength; ++t) {
+      const bidir::PathVertex& C = paths.z[t - 1];
+      if (!bidir::canScatterSmoothly(C)) continue;
+      const cache::ConnectionMixture q = cache_.mixtureAt(C.p(), rows, weights);
+      for (int k = 0; k < connections_; ++k) {
+        // 48 random bits: the search resolves probabilities far below one float's 2^-24.
+        const double xi = double(sampler.next1D()) + double(sampler.next1D()) * 0x1p-24;
+        double qj = 0.0;
+        const cache::PoolVertex& v = pool.vertex(q.sample(xi, qj));
+        const int s = int(v.s);
+        if (s + t - 1 > maxLength) continue;
+        const Spectrum value = bidir::connectVertices(scene, pool.path(v.path), s, paths.z, t, mis);
+        out.record(s, t, value * float(norm / qj), mis, raster, false);
+      }
+    }
+  }
+
+  bidir::BidirOptions options_;
+  cache::CacheSettings settings_;
+  int connections_ = 10;
+  std::string misCounts_;
+  bidir::StrategyCounts counts_;
+  bidir::StrategyImages images_;
+  cache::ImportanceCache cache_;
+  bool warnedUnusable_ = false;
+};
+
+}  // namespace
+}  // namespace lp
+
+LP_EXPORT_PLUGIN(integrator, "pcbpt", lp::ProbabilisticConnections,
+                 "Probabilistic connections for bidirectional path tracing (Popov et al. 2015): the bdpt strategies "
+                 "with s < 2 or t < 2, and K connections per sensor vertex to cached emitter vertices drawn from an "
+                 "importance cache.\n" LP_BIDIR_OPTIONS_DOC "\n"
+                 "- emitterPaths (integer, 100): M, emitter subpaths cached per pass\n"
+                 "- connections (integer, 10): K, probabilistic connections per sensor vertex\n"
+                 "- cacheRatio (float, 0.04): importance-cache sensor paths per pass, as a share of the rendered pixels\n"
+                 "- knn (integer, 6): nearest cache records whose distributions a query mixes\n"
+                 "- uniformShare (float, 0.25): defensive uniform share of the connection distribution (0: biased, warned)\n"
+                 "- recordBsdf (boolean, false): include the record's own BSDF in its distribution\n"
+                 "- misCounts (string, correlated): correlated (thesis eq. 3.7, 3.8) or uncorrelated (M samples)")
