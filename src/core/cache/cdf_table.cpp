@@ -30,12 +30,6 @@ void CdfTable::setRow(size_t r, const float* w) {
   empty_[r] = 0;
 }
 
-double CdfTable::cdf(size_t r, size_t j) const {
-  if (j == 0) return 0.0;
-  if (j >= pool_) return 1.0;
-  if (empty_[r]) return double(j) / double(pool_);
-  return double(cdf_[r * pool_ + j - 1]) * (1.0 / Scale);
-}
 
 }  // namespace cache
 }  // namespace lp

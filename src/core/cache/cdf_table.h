@@ -26,7 +26,14 @@ class CdfTable {
   // An empty row stands for the uniform distribution (its record saw no pool vertex).
   bool isEmpty(size_t r) const { return empty_[r] != 0; }
   // F_r(j) = P(index < j) for j = 0 .. poolSize, in [0, 1]: F_r(0) = 0, F_r(poolSize) = 1.
-  double cdf(size_t r, size_t j) const;
+  double cdf(size_t r, size_t j) const {
+    if (j == 0) return 0.0;
+    if (j >= pool_) return 1.0;
+    if (empty_[r]) return double(j) / double(pool_);
+    return double(cdf_[r * pool_ + j - 1]) * (1.0 / Scale);
+  }
+  // Row r's stored values: entry j - 1 is F_r(j) * Scale (non-empty rows only).
+  const uint16_t* row(size_t r) const { return cdf_.data() + r * pool_; }
 
   static constexpr uint32_t Scale = 65535;  // F = stored / Scale
 

@@ -118,6 +118,13 @@ void ImportanceCache::build(const Scene& scene, const Sampler& prototype, uint32
   stats_.bytes = cdfs_.bytes() + records_.bytes() + pool_.bytes();
 }
 
+void ImportanceCache::clear() {
+  pool_.reset(0);
+  records_.build({});
+  cdfs_.reset(0, 0);
+  stats_ = CacheStats{};
+}
+
 ConnectionMixture ImportanceCache::mixtureAt(const Point3& p, size_t* rows, double* weights) const {
   float d2[MaxNeighbours];
   const int k = records_.nearest(p, std::min(settings_.knn, MaxNeighbours), rows, d2);

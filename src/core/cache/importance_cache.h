@@ -43,6 +43,9 @@ class ImportanceCache {
   // so the cache is the same for any thread count.
   void build(const Scene& scene, const Sampler& prototype, uint32_t pass, const CacheSettings& settings);
 
+  // Forgets the last build (usable() is false until the next).
+  void clear();
+
   // Whether probabilistic connections can be made at all (some record and some pool vertex).
   bool usable() const { return records_.size() > 0 && !pool_.empty(); }
   const EmitterPool& pool() const { return pool_; }

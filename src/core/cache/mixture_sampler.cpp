@@ -6,19 +6,19 @@ namespace cache {
 
 ConnectionMixture::ConnectionMixture(const CdfTable& table, const size_t* rows, const double* weights, int k,
                                      double uniformShare)
-    : table_(table), k_(std::min(k, MaxNeighbours)), uniform_(k > 0 ? uniformShare : 1.0), pool_(table.poolSize()) {
-  for (int i = 0; i < k_; ++i) {
-    rows_[i] = rows[i];
-    weights_[i] = weights[i];
+    : pool_(table.poolSize()) {
+  k = std::min(k, MaxNeighbours);
+  double uniform = k > 0 ? uniformShare : 1.0;
+  for (int i = 0; i < k; ++i) {
+    const double w = (1.0 - uniformShare) * weights[i];
+    if (table.isEmpty(rows[i])) {
+      uniform += w;
+    } else {
+      rows_[k_] = table.row(rows[i]);
+      scaledWeights_[k_++] = w * (1.0 / CdfTable::Scale);
+    }
   }
-}
-
-double ConnectionMixture::cdf(size_t j) const {
-  if (j == 0) return 0.0;
-  if (j >= pool_) return 1.0;
-  double mixed = 0.0;
-  for (int i = 0; i < k_; ++i) mixed += weights_[i] * table_.cdf(rows_[i], j);
-  return (1.0 - uniform_) * mixed + uniform_ * (double(j) / double(pool_));
+  uniformPerIndex_ = pool_ > 0 ? uniform / double(pool_) : 0.0;
 }
 
 size_t ConnectionMixture::sample(double xi, double& q) const {

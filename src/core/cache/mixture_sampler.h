@@ -29,14 +29,21 @@ class ConnectionMixture {
   // q(j) of any pool index.
   double pmf(size_t j) const { return cdf(j + 1) - cdf(j); }
   // Q(j), j = 0 .. P: Q(0) = 0, Q(P) = 1 exactly.
-  double cdf(size_t j) const;
+  double cdf(size_t j) const {
+    if (j == 0) return 0.0;
+    if (j >= pool_) return 1.0;
+    double q = uniformPerIndex_ * double(j);
+    for (int i = 0; i < k_; ++i) q += scaledWeights_[i] * double(rows_[i][j - 1]);
+    return q;
+  }
 
  private:
-  const CdfTable& table_;
-  size_t rows_[MaxNeighbours];
-  double weights_[MaxNeighbours];
-  int k_;
-  double uniform_;
+  // The non-empty records' rows with (1 - u) w_k / Scale; the uniform share and the weights of
+  // empty records (which stand for the uniform distribution) folded into one term per index.
+  const uint16_t* rows_[MaxNeighbours];
+  double scaledWeights_[MaxNeighbours];
+  int k_ = 0;
+  double uniformPerIndex_ = 0.0;
   size_t pool_;
 };
 

@@ -52,18 +52,20 @@ class ProbabilisticConnections final : public Integrator {
 
   void preprocess(const Scene& scene, const Sampler&) override {
     images_.configure(scene.sensor().film(), options_.strategyImageLength());
-    warnedUnusable_ = false;
+    cache_.clear();
+    saidWhy_ = false;
   }
 
   void beginPass(const Scene& scene, uint32_t pass, const Sampler& prototype) override {
-    cache_.build(scene, prototype, pass, settings_);
-    if (!cache_.usable() && !warnedUnusable_) {
-      warnedUnusable_ = true;
-      logInfo(std::string("pcbpt: the importance cache has ") +
-              (cache_.stats().records == 0 ? "no record (no sensor vertex t >= 2 that can be connected)"
-                                           : "no emitter vertex s >= 2 that can be connected") +
-              "; such passes use the bdpt strategies alone");
+    if (options_.maxLength() < 3) {
+      // No path of at most two segments has a strategy with s >= 2 and t >= 2.
+      sayOnce("paths of at most 2 segments (maxDepth) have no strategy the cache could make");
+      return;
     }
+    cache_.build(scene, prototype, pass, settings_);
+    if (!cache_.usable())
+      sayOnce(cache_.stats().records == 0 ? "no sensor vertex t >= 2 that a connection can end at"
+                                          : "no cached emitter vertex s >= 2 that a connection can end at");
   }
 
   void renderSample(const Scene& scene, const Vec2i& pixel, Sampler& sampler, SampleSink& sink) const override {
@@ -110,6 +112,12 @@ class ProbabilisticConnections final : public Integrator {
   }
 
  private:
+  void sayOnce(const std::string& why) {
+    if (saidWhy_) return;
+    saidWhy_ = true;
+    logInfo("pcbpt: " + why + "; such passes use the bdpt strategies alone, without the importance cache");
+  }
+
   // Algorithm 4.2: K probabilistic connections at every sensor vertex z_{t-1}, t >= 2.
   void connectThroughCache(const Scene& scene, const bidir::Subpaths& paths, const Point2& raster, Sampler& sampler,
                            bidir::MisPath& mis, bidir::StrategyRecorder& out) const {
@@ -142,7 +150,7 @@ class ProbabilisticConnections final : public Integrator {
   bidir::StrategyCounts counts_;
   bidir::StrategyImages images_;
   cache::ImportanceCache cache_;
-  bool warnedUnusable_ = false;
+  bool saidWhy_ = false;
 };
 
 }  // namespace

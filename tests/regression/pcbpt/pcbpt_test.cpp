@@ -1,0 +1,181 @@
+// pcbpt as a whole. Every render here also asserts that no sample was invalid (NaN, Inf or
+// negative values are dropped by the film, so only the counter shows them).
+#include "common/paths.h"
+#include "core/error.h"
+#include "core/image/compare.h"
+#include "core/render/renderer.h"
+#include "render_helpers.h"
+#include <gtest/gtest.h>
+#include <cmath>
+#include <tbb/global_control.h>
+
+using namespace lp;
+
+namespace {
+
+struct Rendered {
+  Image image;
+  uint64_t invalid = 0;
+};
+
+// Renders the scene file with `integrator` (the files read it as $integrator) and `params` added
+// to its integrator.
+Rendered renderFile(const std::string& integrator, const std::string& path, Defines d, const std::string& params,
+                    uint32_t spp, uint64_t seed, int threads = 2) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  std::string why;
+  d["integrator"] = integrator;
+  auto scene = bdpttest::loadScene(path, d, params, why);
+  if (!scene) {
+    ADD_FAILURE() << why;
+    return {};
+  }
+  scene->sensor().sampler().setSeed(seed);
+  RenderOptions ro;
+  ro.spp = spp;
+  ro.sppGiven = true;
+  ro.progress = false;
+  RenderResult r = render(*scene, ro);
+  EXPECT_EQ(r.counters.invalidSamples, 0u) << path << " " << params;
+  return {r.image, r.counters.invalidSamples};
+}
+
+struct Agreement {
+  bool pass = false;
+  double meanRatio = 0;  // of the first channel
+  std::string report;
+};
+
+// Two renders a1, a2 of one integrator against two renders b1, b2 of another: the bias test's
+// block ratio (4x4 blocks, <= 1.3; ../shared/references/README.md), and every channel mean
+// within four standard errors (pixels are independent, so the error of a mean is the pixel
+// standard deviation / sqrt(pixels); the bias test's fixed 1% is meant for reference-quality
+// images, not for these small, noisy ones).
+Agreement compare(const Image& a1, const Image& a2, const Image& b1, const Image& b2) {
+  Image mean(b1.width, b1.height, b1.channels);
+  for (size_t i = 0; i < mean.pixels.size(); ++i) mean.pixels[i] = 0.5f * (b1.pixels[i] + b2.pixels[i]);
+  const BiasTestResult r = runBiasTest({{a1, "pcbpt 1"}, {a2, "pcbpt 2"}, {mean, "bdpt mean"}, {b1, "bdpt 1"}, {b2, "bdpt 2"}});
+  Agreement out;
+  out.pass = r.ratioPass;
+  out.report = r.report;
+  for (int c = 0; c < b1.channels; ++c) {
+    double ma[2], ea[2], mb[2], eb[2];
+    bdpttest::meanAndError(a1, c, ma[0], ea[0]);
+    bdpttest::meanAndError(a2, c, ma[1], ea[1]);
+    bdpttest::meanAndError(b1, c, mb[0], eb[0]);
+    bdpttest::meanAndError(b2, c, mb[1], eb[1]);
+    const double a = 0.5 * (ma[0] + ma[1]), b = 0.5 * (mb[0] + mb[1]);
+    const double err = 0.5 * std::sqrt(ea[0] * ea[0] + ea[1] * ea[1] + eb[0] * eb[0] + eb[1] * eb[1]);
+    const bool ok = std::abs(a - b) <= 4.0 * err;
+    out.pass = out.pass && ok;
+    if (c == 0) out.meanRatio = a / b;
+    out.report += "\nchannel " + std::to_string(c) + ": mean " + std::to_string(a) + " vs " + std::to_string(b) +
+                  " +- " + std::to_string(err) + (ok ? " (within 4 sigma)" : " (FAIL)");
+  }
+  return out;
+}
+
+std::string strip() { return lptest::sourceDir() + "/scenes/occluded-strip/scene.xml"; }
+std::string furnace() { return lptest::sourceDir() + "/scenes/furnace/scene.xml"; }
+std::string cornell() { return lptest::sourceDir() + "/scenes/cornell-box/scene.xml"; }
+
+}  // namespace
+
+// scenes/occluded-strip: with about one cache path per pass, the corridor's query points mix
+// records that never saw the corridor's emitter vertices. Inner paths only (s >= 2, t >= 2, the
+// strategies pcbpt makes through the cache), against bdpt's inner paths.
+TEST(PcbptIntegrator, TheUniformShareKeepsACacheThatMissesARegionUnbiased) {
+  const Defines d{{"width", "48"}, {"height", "48"}};
+  const std::string inner = R"(<boolean name="inner" value="true"/>)";
+  const std::string sparse = inner + R"(<float name="cacheRatio" value="0.0005"/>)";
+  const Image b1 = renderFile("bdpt", strip(), d, inner, 128, 11).image;
+  const Image b2 = renderFile("bdpt", strip(), d, inner, 128, 12).image;
+  auto pcbpt = [&](const std::string& u, uint64_t seed) {
+    return renderFile("pcbpt", strip(), d, sparse + "<float name=\"uniformShare\" value=\"" + u + "\"/>", 64, seed).image;
+  };
+  const Agreement withShare = compare(pcbpt("0.25", 1), pcbpt("0.25", 2), b1, b2);
+  EXPECT_TRUE(withShare.pass) << withShare.report;
+  // Broken variant: no uniform share. The corridor loses most of its inner-path light.
+  const Agreement without = compare(pcbpt("0", 1), pcbpt("0", 2), b1, b2);
+  EXPECT_FALSE(without.pass) << without.report;
+  EXPECT_LT(without.meanRatio, 0.9) << without.report;
+}
+
+// Inner paths are made by the cache in pcbpt and by the pixel's own emitter subpath in bdpt;
+// with the same (balance) weights over all strategies both converge to the same image.
+TEST(PcbptIntegrator, InnerPathsEqualBdptsInnerPaths) {
+  const Defines d{{"width", "40"}, {"height", "40"}, {"maxDepth", "6"}};
+  const std::string inner = R"(<boolean name="inner" value="true"/>)";
+  const Image b1 = renderFile("bdpt", cornell(), d, inner, 128, 21).image;
+  const Image b2 = renderFile("bdpt", cornell(), d, inner, 128, 22).image;
+  const Image p1 = renderFile("pcbpt", cornell(), d, inner, 64, 1).image;
+  const Image p2 = renderFile("pcbpt", cornell(), d, inner, 64, 2).image;
+  const Agreement r = compare(p1, p2, b1, b2);
+  EXPECT_TRUE(r.pass) << r.report;
+  // The test can see a 3% error in the inner paths.
+  Image q1 = p1, q2 = p2;
+  for (float& v : q1.pixels) v *= 1.03f;
+  for (float& v : q2.pixels) v *= 1.03f;
+  EXPECT_FALSE(compare(q1, q2, b1, b2).pass);
+}
+
+// The furnace's exact value Le / (1 - albedo) = 2 with the thesis's settings and with the
+// extremes: one cached emitter path, one connection, more neighbours than records, the
+// correlation-blind counts, the record's BSDF in the distribution, no light image.
+TEST(PcbptIntegrator, FurnaceGivesItsExactValueWithExtremeSettings) {
+  const std::vector<std::string> variants = {
+      "",
+      R"(<integer name="emitterPaths" value="1"/><integer name="connections" value="1"/>)",
+      R"(<integer name="knn" value="32"/><float name="cacheRatio" value="0.002"/>)",
+      R"(<string name="misCounts" value="uncorrelated"/>)",
+      R"(<boolean name="recordBsdf" value="true"/>)",
+      R"(<boolean name="lightImage" value="false"/><boolean name="sampleDirect" value="false"/>)",
+  };
+  for (const std::string& params : variants) {
+    const Image img = renderFile("pcbpt", furnace(), {{"width", "24"}, {"height", "24"}}, params, 96, 1).image;
+    double mean = 0, err = 0;
+    bdpttest::meanAndError(img, 1, mean, err);
+    EXPECT_GT(err, 0.0);
+    EXPECT_NEAR(mean, 2.0, 5.0 * err + 1e-4) << params << ": " << mean << " +- " << err;
+  }
+}
+
+TEST(PcbptIntegrator, TheImageDoesNotDependOnTheThreadCount) {
+  const Defines d{{"width", "24"}, {"height", "20"}, {"maxDepth", "5"}};
+  const Image one = renderFile("pcbpt", cornell(), d, "", 3, 9, 1).image;
+  const Image two = renderFile("pcbpt", cornell(), d, "", 3, 9, 2).image;
+  ASSERT_EQ(one.pixels.size(), two.pixels.size());
+  EXPECT_EQ(one.pixels, two.pixels);
+}
+
+// Paths of at most two segments have no strategy with s >= 2 and t >= 2: pcbpt is bdpt then.
+TEST(PcbptIntegrator, WithoutInnerStrategiesItIsBdpt) {
+  const Defines d{{"width", "24"}, {"height", "24"}, {"maxDepth", "2"}};
+  const Image p = renderFile("pcbpt", cornell(), d, "", 4, 5).image;
+  const Image b = renderFile("bdpt", cornell(), d, "", 4, 5).image;
+  EXPECT_EQ(p.pixels, b.pixels);
+}
+
+TEST(PcbptIntegrator, BadParametersAreErrorsAtTheirLine) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {R"(<integer name="emitterPaths" value="0"/>)", "emitterPaths"},
+      {R"(<integer name="connections" value="0"/>)", "connections"},
+      {R"(<float name="cacheRatio" value="0"/>)", "cacheRatio"},
+      {R"(<float name="cacheRatio" value="1.5"/>)", "cacheRatio"},
+      {R"(<integer name="knn" value="0"/>)", "knn"},
+      {R"(<float name="uniformShare" value="1"/>)", "uniformShare"},
+      {R"(<float name="uniformShare" value="-0.1"/>)", "uniformShare"},
+      {R"(<string name="misCounts" value="sometimes"/>)", "misCounts"},
+  };
+  for (const auto& [params, name] : bad) {
+    std::string why;
+    try {
+      bdpttest::loadScene(furnace(), {{"integrator", "pcbpt"}}, params, why);
+      ADD_FAILURE() << params << " was accepted";
+    } catch (const LoadError& e) {
+      const std::string message = e.describe();
+      EXPECT_NE(message.find("scene.xml:"), std::string::npos) << message;
+      EXPECT_NE(message.find(name), std::string::npos) << message;
+    }
+  }
+}
