@@ -1,7 +1,10 @@
-// bdpt as a whole: the analytic furnace with every option, the per-strategy debug images
-// adding up to the image, the inner-path mode, and determinism across thread counts.
-// (Agreement with `path` on the project's Cornell box: path_agreement_test.cpp, label slow.)
+// bdpt as a whole: the analytic furnace with each of bdpt's own options and through a crop
+// window, the per-strategy debug images adding up to the image, the inner-path mode, and
+// determinism across thread counts. (The furnace with the default options, for every albedo and
+// maxDepth case: tests/regression/furnace. Agreement with `path` on the project's Cornell box:
+// path_agreement_test.cpp, label slow.)
 #include "common/paths.h"
+#include "common/pixel_stats.h"
 #include "common/scratch.h"
 #include "render_helpers.h"
 #include <gtest/gtest.h>
@@ -42,10 +45,10 @@ Image sumStrategies(const std::vector<std::pair<std::string, Image>>& images, bo
 
 }  // namespace
 
-// A closed box whose walls emit Le = 1 and reflect albedo 0.5: every pixel is Le / (1 - albedo) = 2.
+// A closed box whose walls emit Le = 1 and reflect albedo 0.5: every pixel is Le / (1 - albedo) = 2,
+// whichever of bdpt's options is set (the default options are a case of the furnace table).
 TEST(BdptIntegrator, FurnaceGivesItsExactValueWithEveryOption) {
   const std::vector<std::string> variants = {
-      "",
       R"(<string name="misHeuristic" value="power"/>)",
       R"(<boolean name="sampleDirect" value="false"/>)",
       R"(<boolean name="lightImage" value="false"/>)",
@@ -55,8 +58,7 @@ TEST(BdptIntegrator, FurnaceGivesItsExactValueWithEveryOption) {
     auto scene = load(furnace(), {{"integrator", "bdpt"}, {"width", "24"}, {"height", "24"}}, params);
     ASSERT_TRUE(scene);
     const Image img = bdpttest::render(*scene, 128, 1);
-    double mean = 0, err = 0;
-    bdpttest::meanAndError(img, 1, mean, err);
+    const auto [mean, err] = lptest::pixelMeanAndError(img, 1);
     // Five standard errors: a 1-in-a-million miss for an unbiased estimator.
     EXPECT_NEAR(mean, 2.0, 5.0 * err) << "bdpt " << params << ": mean " << mean << " +- " << err;
     EXPECT_LT(5.0 * err, 0.02) << params;  // the tolerance stays under 1%, so a 2% bias cannot pass
@@ -87,33 +89,20 @@ TEST(BdptIntegrator, FurnaceWithCropWindowGivesItsExactValue) {
   const Image img = bdpttest::render(*scene, spp, 2);
   ASSERT_EQ(img.width, 12);
   ASSERT_EQ(img.height, 10);
-  double mean = 0, err = 0;
-  bdpttest::meanAndError(img, 1, mean, err);
+  const auto [mean, err] = lptest::pixelMeanAndError(img, 1);
   EXPECT_NEAR(mean, 2.0, 5.0 * err) << mean << " +- " << err;
   EXPECT_LT(5.0 * err, 0.02);
   int checked = 0;
   for (const auto& [name, strategyImage] : scene->integrator().extraImages(spp)) {
     const double expected = name == "s1-t1-unweighted" ? 1.0 : name == "s2-t1-unweighted" ? 0.5 : 0.0;
     if (expected == 0.0) continue;
-    double m = 0, e = 0;
-    bdpttest::meanAndError(strategyImage, 1, m, e);
+    const auto [m, e] = lptest::pixelMeanAndError(strategyImage, 1);
     std::cout << name << " in the crop: " << m << " +- " << e << " (expected " << expected << ")\n";
     EXPECT_NEAR(m, expected, 5.0 * e) << name;
     EXPECT_LT(5.0 * e, 0.1 * expected) << name;  // tolerance under 10%: a 20% error cannot pass
     ++checked;
   }
   EXPECT_EQ(checked, 2);
-}
-
-TEST(BdptIntegrator, FurnaceWithMaxDepthMatchesTheTruncatedSeries) {
-  // maxDepth = 3: emission seen directly plus two bounces, Le (1 + a + a^2) = 1.75.
-  auto scene = load(furnace(), {{"integrator", "bdpt"}, {"width", "24"}, {"height", "24"}, {"maxDepth", "3"}}, "");
-  ASSERT_TRUE(scene);
-  const Image img = bdpttest::render(*scene, 128, 3);
-  double mean = 0, err = 0;
-  bdpttest::meanAndError(img, 0, mean, err);
-  EXPECT_NEAR(mean, 1.75, 5.0 * err) << mean << " +- " << err;
-  EXPECT_LT(5.0 * err, 0.0175);  // the tolerance stays under 1%, so a 2% bias cannot pass
 }
 
 TEST(BdptIntegrator, StrategyImagesAddUpToTheImage) {

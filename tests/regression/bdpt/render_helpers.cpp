@@ -2,7 +2,6 @@
 #include "core/error.h"
 #include "core/render/renderer.h"
 #include "core/scene/builder.h"
-#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -40,19 +39,6 @@ lp::Image render(lp::Scene& scene, uint32_t spp, uint64_t seed) {
   options.sppGiven = true;
   options.progress = false;
   return lp::render(scene, options).image;
-}
-
-void meanAndError(const lp::Image& img, int c, double& mean, double& stderrOfMean) {
-  const size_t n = size_t(img.width) * img.height;
-  double sum = 0.0, sum2 = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const double v = img.pixels[i * img.channels + c];
-    sum += v;
-    sum2 += v * v;
-  }
-  mean = sum / double(n);
-  const double var = std::max(0.0, sum2 / double(n) - mean * mean);
-  stderrOfMean = std::sqrt(var / double(n));
 }
 
 }  // namespace bdpttest

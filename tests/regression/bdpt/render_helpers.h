@@ -18,7 +18,4 @@ std::shared_ptr<lp::Scene> loadScene(const std::string& path, const lp::Defines&
 // Renders `spp` passes with `seed`; the scene's own sampler count is ignored.
 lp::Image render(lp::Scene& scene, uint32_t spp, uint64_t seed);
 
-// Mean and standard error of the mean of channel c over all pixels.
-void meanAndError(const lp::Image& img, int c, double& mean, double& stderrOfMean);
-
 }  // namespace bdpttest
