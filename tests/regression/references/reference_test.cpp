@@ -5,6 +5,7 @@
 //
 // The spp per scene is refs.tsv's suggestion (64) or more where our estimator's noise sits in
 // a few pixels and the variance estimate from two renders would be unstable.
+#include "common/integrators.h"
 #include "common/render.h"
 #include "core/plugin/plugin.h"
 #include <algorithm>
@@ -222,18 +223,34 @@ TEST_P(ReferenceTest, BiasTestAgainstMitsuba) {
   }
 }
 
+// The bench scenes and their spp for every integrator of tests/common/integrators.h.
+struct BenchScene {
+  std::string key;
+  uint32_t spp;
+};
+const std::vector<BenchScene>& benchScenes() {
+  static const std::vector<BenchScene> scenes = {
+      {"cornell-box", 64},
+      {"veach-mis", 256},    // at 64 spp the variance estimate is unstable (bdpt: ratio 1.72, means within 0.3%)
+      {"veach-bidir", 256},  // bdpt at 64 spp passes too (1.12, 1.08), with less margin
+      {"veach-ajar", 64},
+      {"living-room-2", 64},
+      {"dining-room-arealight", 64},
+      {"dining-room", 64},
+  };
+  return scenes;
+}
+// Where one integrator needs more samples than the scene's spp (for the reason at the top of the file).
+uint32_t sppFor(const std::string& integrator, const BenchScene& scene) {
+  if (integrator == "path" && scene.key == "veach-ajar") return 256;
+  return scene.spp;
+}
+
 std::vector<RefCase> cases() {
   std::vector<RefCase> out;
-  for (const std::string integrator : {"path", "bdpt"}) {
-    const bool path = integrator == "path";
-    out.push_back({integrator, "cornell-box", 64});
-    out.push_back({integrator, "veach-mis", 256});  // at 64 spp the variance estimate is unstable (bdpt: ratio 1.72, means within 0.3%)
-    out.push_back({integrator, "veach-bidir", 256});  // bdpt at 64 spp passes too (1.12, 1.08), with less margin
-    out.push_back({integrator, "veach-ajar", path ? 256u : 64u});
-    out.push_back({integrator, "living-room-2", 64});
-    out.push_back({integrator, "dining-room-arealight", 64});
-    out.push_back({integrator, "dining-room", 64});
-  }
+  for (const lptest::IntegratorUnderTest& integrator : lptest::integratorsUnderTest())
+    for (const BenchScene& scene : benchScenes())
+      out.push_back({integrator.name, scene.key, sppFor(integrator.name, scene)});
   return out;
 }
 
