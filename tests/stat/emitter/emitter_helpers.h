@@ -1,27 +1,35 @@
-// Helpers for the emitter tests: emitters built through the registry, chi-square samplers for
-// sampleDirect() and sampleRay(), and the consistency checks every emitter must pass.
+// Helpers for the emitter tests: emitters built through the registry (area lights on a shape),
+// chi-square samplers for sampleDirect() and sampleRay(), and the consistency checks every
+// emitter must pass.
 #pragma once
 #include "common/scratch.h"
 #include "core/emitter/emitter.h"
 #include "core/math/rng.h"
 #include "core/plugin/plugin.h"
+#include "core/shape/shape.h"
 #include "stat/common/chi2.h"
 #include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <cstdio>
 #include <sstream>
+#include <string>
 #include <unistd.h>
 
 namespace lptest {
 
-// All chi-square tests of this binary, for the Sidak correction.
-constexpr int kEmitterChi2Tests = 9;
+// The Sidak correction counts the chi-square tests of one family; the binary runs two, each held
+// to 1% family-wise: the area and point emitters (area_emitter_test.cpp 6, point_emitter_test.cpp 1)
+// and the spot and environment emitters (test_spot_directional.cpp 1, test_environment.cpp 6,
+// test_sunsky.cpp 2).
+constexpr int kAreaAndPointChi2Tests = 7;
+constexpr int kSpotAndEnvironmentChi2Tests = 9;
 
-inline Chi2Options emitterChi2Options(uint64_t seed) {
+inline Chi2Options emitterChi2Options(uint64_t seed, int testsInFamily) {
   Chi2Options o;
   o.sampleCount = 200000;
-  o.testCount = kEmitterChi2Tests;
+  o.testCount = testsInFamily;
   o.seed = seed;
   return o;
 }
@@ -33,6 +41,19 @@ inline std::shared_ptr<lp::Emitter> makeEmitter(const std::string& name, const l
   if (!emitter) throw std::runtime_error(name + " did not create an emitter");
   emitter->setSceneBounds(center, radius);
   return emitter;
+}
+
+// A shape with an area emitter of the given radiance; the shape keeps the emitter alive.
+inline std::shared_ptr<lp::Shape> makeLitShape(const std::string& type, const lp::Transform& toWorld,
+                                               const lp::Spectrum& radiance, float radius = 0.f) {
+  lp::Properties ep("area");
+  ep.setColor("radiance", radiance);
+  auto emitter = lp::PluginRegistry::instance().create(lp::ObjectKind::Emitter, "area", ep);
+  lp::Properties sp(type);
+  sp.setTransform("toWorld", toWorld);
+  if (radius > 0.f) sp.setFloat("radius", radius);
+  sp.addChild(emitter);
+  return std::dynamic_pointer_cast<lp::Shape>(lp::PluginRegistry::instance().create(lp::ObjectKind::Shape, type, sp));
 }
 
 // A fresh folder per test process, removed again when the process exits.
@@ -83,23 +104,30 @@ inline DirectionSampler raySampler(const lp::Emitter& e, uint64_t seed) {
   return s;
 }
 
-inline void expectChi2(const DirectionSampler& s, uint64_t seed, const std::string& what) {
-  const Chi2Result r = chi2Test(s, emitterChi2Options(seed));
-  std::printf("  %s: chi2 %.1f, dof %d, p-value %.3f (threshold %.2g), pdf integral %.5f\n", what.c_str(),
-              r.statistic, r.degreesOfFreedom, r.pValue, r.threshold, r.pdfIntegral);
+inline void printChi2(const Chi2Result& r, const std::string& what) {
+  std::printf("  %s: chi2 %.1f, dof %d, p-value %.3f (threshold %.2g), pdf integral %.5f\n", what.c_str(), r.statistic,
+              r.degreesOfFreedom, r.pValue, r.threshold, r.pdfIntegral);
+}
+
+// Runs, prints and checks one chi-square test: it passes, the pdf integrates to 1 (2e-3) and
+// almost every sample() call gives a direction. Returns the result for further checks.
+inline Chi2Result expectChi2(const DirectionSampler& s, const Chi2Options& opts, const std::string& what) {
+  const Chi2Result r = chi2Test(s, opts);
+  printChi2(r, what);
   EXPECT_TRUE(r.passed) << what << "\n" << r.report;
   EXPECT_NEAR(r.pdfIntegral, 1.0, 2e-3) << what;
   EXPECT_LT(r.failedFraction, 1e-3) << what;
+  return r;
 }
 
-inline bool relativelyEqual(const lp::Spectrum& a, const lp::Spectrum& b, float tol) {
+// |a - b| within tol of the larger magnitude (computed in double).
+inline bool relativelyClose(double a, double b, double tol) {
+  return std::abs(a - b) <= tol * std::max(std::abs(a), std::abs(b)) + 1e-30;
+}
+inline bool relativelyClose(const lp::Spectrum& a, const lp::Spectrum& b, double tol) {
   for (int c = 0; c < 3; ++c)
-    if (std::abs(a[c] - b[c]) > tol * std::max(std::abs(a[c]), std::abs(b[c])) + 1e-30f) return false;
+    if (!relativelyClose(a[c], b[c], tol)) return false;
   return true;
-}
-
-inline bool relativelyEqual(float a, float b, float tol) {
-  return std::abs(a - b) <= tol * std::max(std::abs(a), std::abs(b)) + 1e-30f;
 }
 
 inline std::string str(const lp::Vec3& v) {
@@ -119,8 +147,8 @@ inline void expectInfiniteDirectConsistent(const lp::Emitter& e, const lp::Point
       const lp::Spectrum v = e.sampleDirect(ref, lp::Point2(rng.nextFloat(), rng.nextFloat()), ds);
       if (lp::isBlack(v)) continue;
       const float pdf = e.pdfDirect(ref, ds);
-      ASSERT_TRUE(relativelyEqual(ds.pdf, pdf, 1e-4f)) << ds.pdf << " vs " << pdf << " at d=" << str(ds.d);
-      ASSERT_TRUE(relativelyEqual(v, e.evalEnvironment(ds.d) / pdf, 1e-4f)) << str(v) << " d=" << str(ds.d);
+      ASSERT_TRUE(relativelyClose(ds.pdf, pdf, 1e-4f)) << ds.pdf << " vs " << pdf << " at d=" << str(ds.d);
+      ASSERT_TRUE(relativelyClose(v, e.evalEnvironment(ds.d) / pdf, 1e-4f)) << str(v) << " d=" << str(ds.d);
       ASSERT_NEAR(glm::length(ds.d), 1.f, 1e-5f);
       ASSERT_FALSE(std::isfinite(ds.dist));
       ASSERT_GT(glm::length(ds.p - center), radius);
@@ -147,12 +175,12 @@ inline void expectInfiniteRaysConsistent(const lp::Emitter& e, const lp::Point3&
     EXPECT_NEAR(rs.pdfPos, 1.f / (lp::Pi * radius * radius), 1e-6f * rs.pdfPos);
     float pdfPos = 0.f, pdfDir = 0.f;
     e.pdfRay(rs.ray.o, rs.n, d, pdfPos, pdfDir);
-    ASSERT_TRUE(relativelyEqual(pdfPos, rs.pdfPos, 1e-5f));
-    ASSERT_TRUE(relativelyEqual(pdfDir, rs.pdfDir, 1e-4f)) << pdfDir << " vs " << rs.pdfDir;
+    ASSERT_TRUE(relativelyClose(pdfPos, rs.pdfPos, 1e-5f));
+    ASSERT_TRUE(relativelyClose(pdfDir, rs.pdfDir, 1e-4f)) << pdfDir << " vs " << rs.pdfDir;
     const float cosine = std::abs(glm::dot(rs.n, d));
     ASSERT_NEAR(cosine, 1.f, 1e-5f);
     const lp::Spectrum expected = e.evalEnvironment(-d) * cosine / (rs.pdfPos * rs.pdfDir);
-    ASSERT_TRUE(relativelyEqual(w, expected, 1e-4f)) << str(w) << " vs " << str(expected);
+    ASSERT_TRUE(relativelyClose(w, expected, 1e-4f)) << str(w) << " vs " << str(expected);
     const lp::Point3 diskCentre = center - radius * d;
     ASSERT_NEAR(glm::dot(rs.ray.o - diskCentre, d), 0.f, 1e-4f * radius);
     ASSERT_LE(glm::length(rs.ray.o - diskCentre), radius * (1.f + 1e-5f));

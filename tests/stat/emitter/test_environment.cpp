@@ -19,8 +19,9 @@ TEST(Constant, SamplingConsistencyAndPower) {
   auto sky = makeEmitter("constant", p, kCenter, kRadius);
   EXPECT_TRUE(sky->isInfinite());
   EXPECT_FALSE(sky->isDelta());
-  expectChi2(directSampler(*sky, Point3(0.f)), 21, "constant sampleDirect");
-  expectChi2(raySampler(*sky, 4), 22, "constant sampleRay");
+  expectChi2(directSampler(*sky, Point3(0.f)), emitterChi2Options(21, kSpotAndEnvironmentChi2Tests),
+             "constant sampleDirect");
+  expectChi2(raySampler(*sky, 4), emitterChi2Options(22, kSpotAndEnvironmentChi2Tests), "constant sampleRay");
   expectInfiniteDirectConsistent(*sky, kCenter, kRadius);
   expectInfiniteRaysConsistent(*sky, kCenter, kRadius);
   EXPECT_EQ(sky->evalEnvironment(glm::normalize(Vec3(1, 2, 3))), Spectrum(0.5f, 1.f, 2.f));
@@ -55,14 +56,16 @@ Properties envmapProps(const std::string& path) {
 TEST(Envmap, ChiSquareOfDirectAndRaySampling) {
   const std::string path = writeSpotMap();
   auto plain = makeEmitter("envmap", envmapProps(path), kCenter, kRadius);
-  expectChi2(directSampler(*plain, Point3(0.f)), 31, "envmap sampleDirect");
-  expectChi2(raySampler(*plain, 5), 32, "envmap sampleRay");
+  expectChi2(directSampler(*plain, Point3(0.f)), emitterChi2Options(31, kSpotAndEnvironmentChi2Tests),
+             "envmap sampleDirect");
+  expectChi2(raySampler(*plain, 5), emitterChi2Options(32, kSpotAndEnvironmentChi2Tests), "envmap sampleRay");
 
   Properties rotated = envmapProps(path);
   rotated.setTransform("toWorld", Transform::rotate(Vec3(1, 1, 0), 70.f));
   auto turned = makeEmitter("envmap", rotated, kCenter, kRadius);
-  expectChi2(directSampler(*turned, Point3(3, -1, 2)), 33, "rotated envmap sampleDirect");
-  expectChi2(raySampler(*turned, 6), 34, "rotated envmap sampleRay");
+  expectChi2(directSampler(*turned, Point3(3, -1, 2)), emitterChi2Options(33, kSpotAndEnvironmentChi2Tests),
+             "rotated envmap sampleDirect");
+  expectChi2(raySampler(*turned, 6), emitterChi2Options(34, kSpotAndEnvironmentChi2Tests), "rotated envmap sampleRay");
 }
 
 TEST(Envmap, SamplesAreConsistentWithEvalAndPdf) {
@@ -117,11 +120,11 @@ TEST(Envmap, LatLongOrientationFollowsMitsuba) {
   auto env = makeEmitter("envmap", envmapProps(writeQuadrantMap()));
   const float h = std::sqrt(0.5f);
   // Directions at the centres of the quarter blocks (u = 1/8, 3/8, 5/8, 7/8; v = 1/4 or 3/4).
-  EXPECT_TRUE(relativelyEqual(env->evalEnvironment(Vec3(0.5f, h, -0.5f)), Spectrum(1.01f, 0.01f, 0.01f), 1e-5f));
-  EXPECT_TRUE(relativelyEqual(env->evalEnvironment(Vec3(0.5f, h, 0.5f)), Spectrum(0.01f, 1.01f, 0.01f), 1e-5f));
-  EXPECT_TRUE(relativelyEqual(env->evalEnvironment(Vec3(-0.5f, h, 0.5f)), Spectrum(0.01f, 0.01f, 1.01f), 1e-5f));
-  EXPECT_TRUE(relativelyEqual(env->evalEnvironment(Vec3(-0.5f, h, -0.5f)), Spectrum(1.01f), 1e-5f));
-  EXPECT_TRUE(relativelyEqual(env->evalEnvironment(Vec3(0.5f, -h, -0.5f)), Spectrum(0.51f, 0.01f, 0.01f), 1e-5f));
+  EXPECT_TRUE(relativelyClose(env->evalEnvironment(Vec3(0.5f, h, -0.5f)), Spectrum(1.01f, 0.01f, 0.01f), 1e-5f));
+  EXPECT_TRUE(relativelyClose(env->evalEnvironment(Vec3(0.5f, h, 0.5f)), Spectrum(0.01f, 1.01f, 0.01f), 1e-5f));
+  EXPECT_TRUE(relativelyClose(env->evalEnvironment(Vec3(-0.5f, h, 0.5f)), Spectrum(0.01f, 0.01f, 1.01f), 1e-5f));
+  EXPECT_TRUE(relativelyClose(env->evalEnvironment(Vec3(-0.5f, h, -0.5f)), Spectrum(1.01f), 1e-5f));
+  EXPECT_TRUE(relativelyClose(env->evalEnvironment(Vec3(0.5f, -h, -0.5f)), Spectrum(0.51f, 0.01f, 0.01f), 1e-5f));
   // Straight up is the top row, straight down the bottom row (both averaged over all columns
   // at the pole only through bilinear blending of neighbouring columns, so check brightness).
   EXPECT_GT(luminance(env->evalEnvironment(Vec3(0, 1, 0))), luminance(env->evalEnvironment(Vec3(0, -1, 0))));
@@ -132,7 +135,7 @@ TEST(Envmap, LatLongOrientationFollowsMitsuba) {
   p.setTransform("toWorld", rot);
   auto turned = makeEmitter("envmap", p);
   const Vec3 redWorld = glm::normalize(rot.vector(Vec3(0.5f, h, -0.5f)));
-  EXPECT_TRUE(relativelyEqual(turned->evalEnvironment(redWorld), Spectrum(1.01f, 0.01f, 0.01f), 1e-5f));
+  EXPECT_TRUE(relativelyClose(turned->evalEnvironment(redWorld), Spectrum(1.01f, 0.01f, 0.01f), 1e-5f));
 }
 
 TEST(Envmap, ABrightTexelLightsItsDirection) {
@@ -146,7 +149,7 @@ TEST(Envmap, ABrightTexelLightsItsDirection) {
   const float phi = 2.f * Pi * 2.5f / 16.f, theta = Pi * 1.5f / 8.f;
   const Vec3 expected(std::sin(phi) * std::sin(theta), std::cos(theta), -std::cos(phi) * std::sin(theta));
   EXPECT_NEAR(env->evalEnvironment(expected).x, 1000.f, 1e-2f);
-  EXPECT_TRUE(relativelyEqual(LatLongMap::uvToDirection(Point2(2.5f / 16.f, 1.5f / 8.f)), expected, 1e-5f));
+  EXPECT_TRUE(relativelyClose(LatLongMap::uvToDirection(Point2(2.5f / 16.f, 1.5f / 8.f)), expected, 1e-5f));
   // Importance sampling goes there: the mean sampled direction points at the texel.
   PCG32 rng(4, 4);
   Vec3 sum(0.f);

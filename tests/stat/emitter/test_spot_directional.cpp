@@ -64,7 +64,7 @@ TEST(Spot, EmittedRaysChiSquareAndWeights) {
   p.setFloat("beamWidth", 10.f);
   p.setTransform("toWorld", Transform::lookAt(Point3(0.5f, 0, 1), Point3(1.5f, 1, 0), Vec3(0, 0, 1)));
   auto spot = makeEmitter("spot", p);
-  expectChi2(raySampler(*spot, 3), 11, "spot sampleRay");
+  expectChi2(raySampler(*spot, 3), emitterChi2Options(11, kSpotAndEnvironmentChi2Tests), "spot sampleRay");
 
   PCG32 rng(1, 2);
   for (int i = 0; i < 20000; ++i) {
@@ -76,7 +76,7 @@ TEST(Spot, EmittedRaysChiSquareAndWeights) {
     float pdfPos = 0.f, pdfDir = 0.f;
     spot->pdfRay(rs.ray.o, rs.n, rs.ray.d, pdfPos, pdfDir);
     ASSERT_EQ(pdfPos, 1.f);
-    ASSERT_TRUE(relativelyEqual(pdfDir, rs.pdfDir, 1e-5f));
+    ASSERT_TRUE(relativelyClose(pdfDir, rs.pdfDir, 1e-5f));
     // Le * cos / (pdfPos * pdfDir) with Le the intensity (no cosine at a point).
     const Spectrum expected = spotIntensity(*spot, rs.ray.o, rs.ray.d) / rs.pdfDir;
     // Relative 1e-4, plus what float round-off in the angle (5e-7 rad, from re-deriving the

@@ -26,8 +26,9 @@ TEST(SunSky, ChiSquareAndConsistency) {
   p.setFloat("sunRadiusScale", 10.f);
   p.setFloat("skyScale", 5.f);
   auto sky = makeEmitter("sunsky", p, kCenter, kRadius);
-  expectChi2(directSampler(*sky, Point3(0.f)), 41, "sunsky sampleDirect");
-  expectChi2(raySampler(*sky, 7), 42, "sunsky sampleRay");
+  expectChi2(directSampler(*sky, Point3(0.f)), emitterChi2Options(41, kSpotAndEnvironmentChi2Tests),
+             "sunsky sampleDirect");
+  expectChi2(raySampler(*sky, 7), emitterChi2Options(42, kSpotAndEnvironmentChi2Tests), "sunsky sampleRay");
   expectInfiniteDirectConsistent(*sky, kCenter, kRadius);
   expectInfiniteRaysConsistent(*sky, kCenter, kRadius);
   EXPECT_NE(sky->toString().find("Hosek-Wilkie"), std::string::npos);
@@ -89,7 +90,7 @@ TEST(SunSky, HosekWilkieSkyLooksLikeADaySky) {
   // Continuity in turbidity across an integer (the interpolation between tables).
   const Spectrum a = HosekWilkieSky(3.999, Spectrum(0.2f), 0.5).radiance(0.7, 0.9);
   const Spectrum b = HosekWilkieSky(4.001, Spectrum(0.2f), 0.5).radiance(0.7, 0.9);
-  EXPECT_TRUE(relativelyEqual(a, b, 2e-3f)) << str(a) << " vs " << str(b);
+  EXPECT_TRUE(relativelyClose(a, b, 2e-3f)) << str(a) << " vs " << str(b);
   // A brighter ground brightens the sky.
   EXPECT_GT(luminance(HosekWilkieSky(3.0, Spectrum(0.8f), 0.5).radiance(1.2, 1.0)),
             luminance(HosekWilkieSky(3.0, Spectrum(0.0f), 0.5).radiance(1.2, 1.0)));

@@ -2,7 +2,7 @@
 // visible cone): sampleDirect() directions against pdfDirect() at the first surface point
 // along each direction, value = radiance / pdf, emitted rays cosine-distributed about the
 // normal with weight Le cos / (pdfPos pdfDir), power = pi A L.
-#include "core_emitter_helpers.h"
+#include "emitter_helpers.h"
 #include "core/math/frame.h"
 #include <gtest/gtest.h>
 #include <limits>
@@ -112,13 +112,11 @@ DirectionSampler flatWorldRaySampler(const Emitter& e, const Normal3& n, uint64_
   return s;
 }
 
-void expectChi2(const DirectionSampler& s, uint64_t seed, const std::string& what, int initialSplits = 8) {
-  Chi2Options opts = coreEmitterChi2Options(seed);
+// This file's chi-square options; a finer first split for the small, near rectangle.
+Chi2Options areaChi2Options(uint64_t seed, int initialSplits = 8) {
+  Chi2Options opts = emitterChi2Options(seed, kAreaAndPointChi2Tests);
   opts.initialSplits = initialSplits;
-  const Chi2Result r = chi2Test(s, opts);
-  printChi2(r, what);
-  EXPECT_TRUE(r.passed) << what << "\n" << r.report;
-  EXPECT_NEAR(r.pdfIntegral, 1.0, 2e-3) << what;
+  return opts;
 }
 
 // Direct samples from ref: value = radiance / pdfDirect and ds.pdf = pdfDirect (relative 1e-4),
@@ -182,8 +180,8 @@ TEST(AreaEmitter, RectangleDirectSamplingMatchesPdfDirect) {
   PositionSample any;
   shape->samplePosition(Point2(0.5f), any);
   const Point3 front1 = Point3(0.1f, -0.2f, 0.4f) + 0.7f * any.n, front2 = Point3(0.9f, 0.4f, 0.4f) + 0.5f * any.n;
-  expectChi2(areaDirectSampler(*shape, front1), 1, "rectangle sampleDirect, near and in front", 48);
-  expectChi2(areaDirectSampler(*shape, front2), 2, "rectangle sampleDirect, off to the side", 48);
+  expectChi2(areaDirectSampler(*shape, front1), areaChi2Options(1, 48), "rectangle sampleDirect, near and in front");
+  expectChi2(areaDirectSampler(*shape, front2), areaChi2Options(2, 48), "rectangle sampleDirect, off to the side");
   EXPECT_GT(checkDirectWeights(*shape, front1, kRadiance), 19000);
   EXPECT_GT(checkDirectWeights(*shape, front2, kRadiance), 19000);
   // From behind: nothing (one-sided), and pdfDirect is zero there too.
@@ -197,8 +195,8 @@ TEST(AreaEmitter, SphereDirectSamplingMatchesPdfDirect) {
   auto shape = makeLitShape("sphere", Transform::translate(Vec3(0.5f, 0.f, 0.f)), kRadiance, 0.8f);
   // The sphere spans many (cos theta, phi) cells when seen along the x axis.
   const Point3 near(-0.9f, 0.f, 0.1f), far(-3.f, 0.5f, -0.4f);
-  expectChi2(areaDirectSampler(*shape, near), 3, "sphere sampleDirect, near");
-  expectChi2(areaDirectSampler(*shape, far), 4, "sphere sampleDirect, far");
+  expectChi2(areaDirectSampler(*shape, near), areaChi2Options(3), "sphere sampleDirect, near");
+  expectChi2(areaDirectSampler(*shape, far), areaChi2Options(4), "sphere sampleDirect, far");
   EXPECT_GT(checkDirectWeights(*shape, near, kRadiance), 19000);
   EXPECT_GT(checkDirectWeights(*shape, far, kRadiance), 19000);
 }
@@ -208,8 +206,9 @@ TEST(AreaEmitter, EmittedRaysAreCosineDistributedWithConsistentWeights) {
   auto sphere = makeLitShape("sphere", Transform::translate(Vec3(0.5f, 0.f, 0.f)), kRadiance, 0.8f);
   PositionSample any;
   rect->samplePosition(Point2(0.5f), any);
-  expectChi2(flatWorldRaySampler(*rect->emitter(), any.n, 5), 5, "rectangle sampleRay (world frame, tilted normal)");
-  expectChi2(areaLocalRaySampler(*sphere->emitter(), 6), 6, "sphere sampleRay (local frame)");
+  expectChi2(flatWorldRaySampler(*rect->emitter(), any.n, 5), areaChi2Options(5),
+             "rectangle sampleRay (world frame, tilted normal)");
+  expectChi2(areaLocalRaySampler(*sphere->emitter(), 6), areaChi2Options(6), "sphere sampleRay (local frame)");
   checkRayWeights(*rect, kRadiance);
   checkRayWeights(*sphere, kRadiance);
   // Power: pi * area * radiance.

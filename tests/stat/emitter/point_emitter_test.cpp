@@ -1,6 +1,6 @@
 // The point emitter: inverse-square direct light with the delta flag, emitted rays uniform on
 // the sphere with weight 4 pi I, power 4 pi I.
-#include "core_emitter_helpers.h"
+#include "emitter_helpers.h"
 #include <gtest/gtest.h>
 
 using namespace lp;
@@ -50,10 +50,8 @@ TEST(PointEmitter, EmittedRaysAreUniformOnTheSphere) {
     e->pdfRay(Point3(-1, 0, 2), Normal3(0.f), dir, pdfPos, pdfDir);
     return double(pdfDir);
   };
-  const Chi2Result r = chi2Test(s, coreEmitterChi2Options(7));
-  printChi2(r, "point sampleRay");
-  EXPECT_TRUE(r.passed) << r.report;
-  EXPECT_NEAR(r.pdfIntegral, 1.0, 1e-4);
+  const Chi2Result r = expectChi2(s, emitterChi2Options(7, kAreaAndPointChi2Tests), "point sampleRay");
+  EXPECT_NEAR(r.pdfIntegral, 1.0, 1e-4);  // a uniform density integrates almost exactly
 
   PCG32 rng(1, 2);
   for (int i = 0; i < 10000; ++i) {
