@@ -3,10 +3,10 @@
 set(BSDF_STAT_COMMON ${CMAKE_SOURCE_DIR}/tests/stat/common/chi2.cpp)
 lp_add_test(stat_bsdf_smooth LABELS stat TIMEOUT 300 SOURCES
   ${BSDF_STAT_COMMON}
-  test_chi2_self.cpp
-  test_fresnel.cpp
-  test_diffuse.cpp
-  test_delta.cpp
-  test_plastic_roughdiffuse.cpp
-  test_mask_bumpmap.cpp
-  test_energy_conservation.cpp)
+  chi2_self_test.cpp
+  fresnel_test.cpp
+  diffuse_test.cpp
+  delta_test.cpp
+  plastic_roughdiffuse_test.cpp
+  mask_bumpmap_test.cpp
+  energy_conservation_test.cpp)

@@ -4,6 +4,6 @@ lp_add_test(stat_emitter LABELS stat TIMEOUT 300 SOURCES
   ${CMAKE_SOURCE_DIR}/tests/stat/common/chi2.cpp
   area_emitter_test.cpp
   point_emitter_test.cpp
-  test_spot_directional.cpp
-  test_environment.cpp
-  test_sunsky.cpp)
+  spot_directional_test.cpp
+  environment_test.cpp
+  sunsky_test.cpp)

@@ -21,8 +21,8 @@ namespace lptest {
 
 // The Sidak correction counts the chi-square tests of one family; the binary runs two, each held
 // to 1% family-wise: the area and point emitters (area_emitter_test.cpp 6, point_emitter_test.cpp 1)
-// and the spot and environment emitters (test_spot_directional.cpp 1, test_environment.cpp 6,
-// test_sunsky.cpp 2).
+// and the spot and environment emitters (spot_directional_test.cpp 1, environment_test.cpp 6,
+// sunsky_test.cpp 2).
 constexpr int kAreaAndPointChi2Tests = 7;
 constexpr int kSpotAndEnvironmentChi2Tests = 9;
 
