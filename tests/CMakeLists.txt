@@ -19,9 +19,16 @@ function(lp_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-file(GLOB TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir ${TEST_DIRS})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# lp_add_test_folders(): adds every subfolder of the current folder that has a CMakeLists.txt;
+# each is one group of tests. The glob is on the CMakeLists.txt files themselves and re-checked at
+# every build (CONFIGURE_DEPENDS), so a new test folder is built and run without re-running cmake
+# by hand, also when its CMakeLists.txt is written after the folder.
+function(lp_add_test_folders)
+  file(GLOB lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+  foreach(cmakelists ${lists})
+    get_filename_component(folder ${cmakelists} DIRECTORY)
+    add_subdirectory(${folder})
+  endforeach()
+endfunction()
+
+lp_add_test_folders()
