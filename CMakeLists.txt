@@ -27,7 +27,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # add_plugin(<name> <sources...>): one MODULE library named <name>.so in build/plugins/,
-# loaded by the core on first use (src/core/plugin/loader.cpp).
+# loaded by the core on first use (src/core/plugin/registry.cpp).
 function(add_plugin name)
   add_library(${name} MODULE ${ARGN})
   target_link_libraries(${name} PRIVATE lightpath-core)
