@@ -20,6 +20,7 @@ inline const std::vector<IntegratorUnderTest>& integratorsUnderTest() {
   static const std::vector<IntegratorUnderTest> integrators = {
       {"path", true},
       {"bdpt", false},
+      {"pcbpt", false},
   };
   return integrators;
 }

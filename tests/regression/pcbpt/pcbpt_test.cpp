@@ -1,6 +1,7 @@
 // pcbpt as a whole. Every render here also asserts that no sample was invalid (NaN, Inf or
 // negative values are dropped by the film, so only the counter shows them).
 #include "common/paths.h"
+#include "common/pixel_stats.h"
 #include "core/error.h"
 #include "core/image/compare.h"
 #include "core/render/renderer.h"
@@ -48,9 +49,10 @@ struct Agreement {
 
 // Two renders a1, a2 of one integrator against two renders b1, b2 of another: the bias test's
 // block ratio (4x4 blocks, <= 1.3; ../shared/references/README.md), and every channel mean
-// within four standard errors (pixels are independent, so the error of a mean is the pixel
-// standard deviation / sqrt(pixels); the bias test's fixed 1% is meant for reference-quality
-// images, not for these small, noisy ones).
+// within four standard errors. The error comes from the renders' own noise: per pixel,
+// (a1 - a2)^2 / 2 estimates one render's variance, so the mean of (a1 + a2) / 2 over n pixels
+// has variance mean((a1 - a2)^2) / 4n. (The bias test's fixed 1% on the means is meant for
+// reference-quality images, not for these small, noisy ones.)
 Agreement compare(const Image& a1, const Image& a2, const Image& b1, const Image& b2) {
   Image mean(b1.width, b1.height, b1.channels);
   for (size_t i = 0; i < mean.pixels.size(); ++i) mean.pixels[i] = 0.5f * (b1.pixels[i] + b2.pixels[i]);
@@ -58,14 +60,19 @@ Agreement compare(const Image& a1, const Image& a2, const Image& b1, const Image
   Agreement out;
   out.pass = r.ratioPass;
   out.report = r.report;
+  const size_t n = size_t(b1.width) * b1.height;
   for (int c = 0; c < b1.channels; ++c) {
-    double ma[2], ea[2], mb[2], eb[2];
-    bdpttest::meanAndError(a1, c, ma[0], ea[0]);
-    bdpttest::meanAndError(a2, c, ma[1], ea[1]);
-    bdpttest::meanAndError(b1, c, mb[0], eb[0]);
-    bdpttest::meanAndError(b2, c, mb[1], eb[1]);
-    const double a = 0.5 * (ma[0] + ma[1]), b = 0.5 * (mb[0] + mb[1]);
-    const double err = 0.5 * std::sqrt(ea[0] * ea[0] + ea[1] * ea[1] + eb[0] * eb[0] + eb[1] * eb[1]);
+    double a = 0, b = 0, varA = 0, varB = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const size_t k = i * size_t(b1.channels) + size_t(c);
+      a += 0.5 * (a1.pixels[k] + a2.pixels[k]);
+      b += 0.5 * (b1.pixels[k] + b2.pixels[k]);
+      varA += std::pow(double(a1.pixels[k]) - a2.pixels[k], 2);
+      varB += std::pow(double(b1.pixels[k]) - b2.pixels[k], 2);
+    }
+    a /= double(n);
+    b /= double(n);
+    const double err = std::sqrt((varA + varB) / (4.0 * double(n) * double(n)));
     const bool ok = std::abs(a - b) <= 4.0 * err;
     out.pass = out.pass && ok;
     if (c == 0) out.meanRatio = a / b;
@@ -133,10 +140,10 @@ TEST(PcbptIntegrator, FurnaceGivesItsExactValueWithExtremeSettings) {
   };
   for (const std::string& params : variants) {
     const Image img = renderFile("pcbpt", furnace(), {{"width", "24"}, {"height", "24"}}, params, 96, 1).image;
-    double mean = 0, err = 0;
-    bdpttest::meanAndError(img, 1, mean, err);
-    EXPECT_GT(err, 0.0);
-    EXPECT_NEAR(mean, 2.0, 5.0 * err + 1e-4) << params << ": " << mean << " +- " << err;
+    const lptest::MeanAndError m = lptest::pixelMeanAndError(img, 1);
+    EXPECT_GT(m.standardError, 0.0);
+    EXPECT_LT(m.standardError, 0.01) << params;  // a 2% error cannot hide in the noise
+    EXPECT_NEAR(m.mean, 2.0, 4.0 * m.standardError) << params << ": " << m.mean << " +- " << m.standardError;
   }
 }
 
