@@ -1,7 +1,7 @@
 #include "core/accel/accel.h"
 #include "core/error.h"
-#include "core/render/stats.h"
 #include "core/shape/shape.h"
+#include "core/stats.h"
 #include <embree3/rtcore.h>
 #include <cstdio>
 #include <string>

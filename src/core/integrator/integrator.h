@@ -5,8 +5,8 @@
 #include "core/film/film.h"
 #include "core/math/vec.h"
 #include "core/object.h"
-#include "core/render/stats.h"
 #include "core/sampler/sampler.h"
+#include "core/stats.h"
 #include <string>
 #include <utility>
 #include <vector>

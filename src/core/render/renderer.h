@@ -4,7 +4,7 @@
 // interrupt (Ctrl-C), always at a pass boundary.
 #pragma once
 #include "core/image/image.h"
-#include "core/render/stats.h"
+#include "core/stats.h"
 #include <cstdint>
 #include <functional>
 

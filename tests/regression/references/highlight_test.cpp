@@ -20,8 +20,8 @@
 #include "core/film/film.h"
 #include "core/integrator/integrator.h"
 #include "core/plugin/plugin.h"
-#include "core/render/stats.h"
 #include "core/sensor/sensor.h"
+#include "core/stats.h"
 #include <cmath>
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/render/stats.h"
+#include "core/stats.h"
 #include <memory>
 #include <mutex>
 #include <vector>
