@@ -3,7 +3,7 @@
 #include "core/emitter/sunsky/latlong_emitter.h"
 #include "core/image/image.h"
 #include "core/plugin/builtin.h"
-#include "core/scene/paths.h"
+#include "core/xml/paths.h"
 #include <sstream>
 
 namespace lp {

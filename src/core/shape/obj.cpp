@@ -2,8 +2,8 @@
 // every face of every object and group into one indexed triangle mesh.
 #include "core/log.h"
 #include "core/plugin/builtin.h"
-#include "core/scene/paths.h"
 #include "core/shape/mesh_util.h"
+#include "core/xml/paths.h"
 #include <tiny_obj_loader.h>
 #include <fstream>
 #include <unordered_map>

@@ -2,8 +2,8 @@
 // binary_little_endian and binary_big_endian bodies; any scalar type; unknown elements and
 // properties are skipped. Format reference: Greg Turk, "The PLY Polygon File Format" (1994).
 #include "core/plugin/builtin.h"
-#include "core/scene/paths.h"
 #include "core/shape/mesh_util.h"
+#include "core/xml/paths.h"
 #include <algorithm>
 #include <cctype>
 #include <cmath>

@@ -10,8 +10,8 @@
 // Several meshes are concatenated, each with its own header and zlib stream; the file ends with
 // the offset of every mesh (uint64 in version 4, uint32 in version 3) and a uint32 mesh count.
 #include "core/plugin/builtin.h"
-#include "core/scene/paths.h"
 #include "core/shape/mesh_util.h"
+#include "core/xml/paths.h"
 #include <cstring>
 #include <functional>
 #include <zlib.h>

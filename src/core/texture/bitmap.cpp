@@ -1,10 +1,10 @@
 // `bitmap`: an image file as a texture (Mitsuba 0.6's bitmap plugin).
 #include "core/image/image.h"
 #include "core/plugin/builtin.h"
-#include "core/scene/paths.h"
 #include "core/texture/bitmap_texels.h"
 #include "core/texture/bitmap_uv.h"
 #include "core/texture/texture.h"
+#include "core/xml/paths.h"
 #include <algorithm>
 #include <cctype>
 #include <sstream>

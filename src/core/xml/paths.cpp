@@ -1,4 +1,4 @@
-#include "core/scene/paths.h"
+#include "core/xml/paths.h"
 #include <filesystem>
 #include <fstream>
 
