@@ -3,8 +3,8 @@
 // Binder, "A Fast and Robust Method for Avoiding Self-Intersection", Ray Tracing Gems, ch. 6),
 // so no fixed epsilon is needed at any scene scale.
 #pragma once
+#include "core/geometry/interaction.h"
 #include "core/math/vec.h"
-#include "core/scene/interaction.h"
 
 namespace lp {
 

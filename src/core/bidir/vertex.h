@@ -5,8 +5,8 @@
 // other end would have generated it.
 #pragma once
 #include "core/emitter/emitter.h"
+#include "core/geometry/interaction.h"
 #include "core/math/vec.h"
-#include "core/scene/interaction.h"
 #include <cstdint>
 
 namespace lp {

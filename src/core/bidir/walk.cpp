@@ -40,8 +40,8 @@ int walk(const Scene& scene, Ray ray, Spectrum beta, double pdfDir, Sampler& sam
       break;
     }
     cur.kind = VertexKind::Surface;
-    cur.bsdf = cur.si.bsdf();
-    cur.emitter = cur.si.emitter();
+    cur.bsdf = cur.si.shape->bsdf();
+    cur.emitter = cur.si.shape->emitter();
     cur.beta = beta;
     cur.pdfFwd = prev.atInfinity() ? pdfDir * std::abs(double(glm::dot(cur.si.ng, ray.d)))
                                    : solidAngleToArea(pdfDir, prev, cur);

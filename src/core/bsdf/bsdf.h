@@ -7,10 +7,10 @@
 // thesis, section 5.3, eq. 5.19), so plugins only implement the radiance-mode BSDF plus the
 // transport-mode-dependent eta^2 factor of refraction (Veach section 5.2).
 #pragma once
+#include "core/geometry/interaction.h"
 #include "core/math/frame.h"
 #include "core/math/vec.h"
 #include "core/object.h"
-#include "core/scene/interaction.h"
 #include <cstdint>
 
 namespace lp {

@@ -16,9 +16,9 @@
 //  [AS00] Ashikhmin, Shirley, "An Anisotropic Phong BRDF Model", JGT 5(2), 2000: anisotropic
 //        Phong exponent e(phi) = eU cos^2 phi + eV sin^2 phi.
 #pragma once
+#include "core/geometry/interaction.h"
 #include "core/math/vec.h"
 #include "core/properties.h"
-#include "core/scene/interaction.h"
 #include "core/texture/texture.h"
 #include <string>
 

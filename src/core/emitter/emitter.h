@@ -2,10 +2,10 @@
 // sampling a point on it seen from a reference point (next-event estimation) and sampling an
 // emitted ray (light tracing), each with its densities.
 #pragma once
+#include "core/geometry/interaction.h"
 #include "core/math/vec.h"
 #include "core/object.h"
 #include "core/properties.h"
-#include "core/scene/interaction.h"
 
 namespace lp {
 

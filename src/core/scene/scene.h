@@ -3,11 +3,11 @@
 #pragma once
 #include "core/accel/accel.h"
 #include "core/emitter/emitter.h"
+#include "core/geometry/interaction.h"
 #include "core/integrator/integrator.h"
 #include "core/math/distribution.h"
 #include "core/object.h"
 #include "core/properties.h"
-#include "core/scene/interaction.h"
 #include "core/sensor/sensor.h"
 #include "core/shape/shape.h"
 #include <memory>

@@ -6,9 +6,6 @@
 
 namespace lp {
 
-const BSDF* SurfaceInteraction::bsdf() const { return shape ? shape->bsdf() : nullptr; }
-const Emitter* SurfaceInteraction::emitter() const { return shape ? shape->emitter() : nullptr; }
-
 void Shape::readCommon(const Properties& props) {
   name_ = props.id();
   auto bsdfs = props.children(ObjectKind::BSDF);

@@ -1,11 +1,11 @@
 // Shapes: triangle meshes (obj, ply, serialized, rectangle, cube) and analytic shapes
 // (sphere, disk). A shape owns its BSDF and, when it glows, its area emitter.
 #pragma once
+#include "core/geometry/interaction.h"
 #include "core/math/distribution.h"
 #include "core/math/transform.h"
 #include "core/object.h"
 #include "core/properties.h"
-#include "core/scene/interaction.h"
 #include <memory>
 #include <vector>
 

@@ -1,9 +1,9 @@
 // Spatially varying parameters. Every colour or scalar parameter of a BSDF can be a texture.
 #pragma once
+#include "core/geometry/interaction.h"
 #include "core/math/vec.h"
 #include "core/object.h"
 #include "core/properties.h"
-#include "core/scene/interaction.h"
 #include <memory>
 
 namespace lp {

@@ -46,19 +46,19 @@ PixelQuadrature reflectedEmission(const lp::Scene& scene, const lp::Vec2i& pixel
       const lp::Point2 raster(pixel.x + (i + 0.5f) / n, pixel.y + (j + 0.5f) / n);
       scene.sensor().sampleRay(raster, {0.5f, 0.5f}, ray);
       lp::SurfaceInteraction si;
-      if (!scene.intersect(ray, si) || !si.bsdf() || si.bsdf()->hasSmoothLobe()) {
+      if (!scene.intersect(ray, si) || !si.shape->bsdf() || si.shape->bsdf()->hasSmoothLobe()) {
         q.onlyGlass = false;
         continue;
       }
       // uLobe = 0 picks the reflection lobe; its weight is 1/prob, so take F itself.
       lp::BSDFSample bs;
-      if (!si.bsdf()->sample(si, si.wi, 0.f, {0.5f, 0.5f}, lp::TransportMode::Radiance, bs)) continue;
+      if (!si.shape->bsdf()->sample(si, si.wi, 0.f, {0.5f, 0.5f}, lp::TransportMode::Radiance, bs)) continue;
       if (bs.sampledLobe != lp::BSDFFlag::DeltaReflection) continue;
       const float F = lp::fresnelDielectric(lp::Frame::cosTheta(si.wi), kGlassEta);
       const lp::Vec3 d = si.toWorld(bs.wo);
       lp::SurfaceInteraction lamp;
-      if (!scene.intersect(lp::spawnRay(si, d), lamp) || !lamp.emitter()) continue;
-      q.value += F * lamp.emitter()->eval(lamp, -d);
+      if (!scene.intersect(lp::spawnRay(si, d), lamp) || !lamp.shape->emitter()) continue;
+      q.value += F * lamp.shape->emitter()->eval(lamp, -d);
       q.lampFraction += 1;
     }
   q.value /= float(n * n);

@@ -20,7 +20,7 @@ std::vector<int> lightCoverage(const lp::Scene& scene) {
           lp::Ray ray;
           scene.sensor().sampleRay(lp::Point2(x + (i + 0.5f) / Grid, y + (j + 0.5f) / Grid), lp::Point2(0.5f), ray);
           lp::SurfaceInteraction si;
-          if (scene.intersect(ray, si) && si.emitter()) ++hits[y * W + x];
+          if (scene.intersect(ray, si) && si.shape->emitter()) ++hits[y * W + x];
         }
   return hits;
 }

@@ -53,7 +53,7 @@ class PathTracer final : public Integrator {
           L += beta * environment(scene, ray.d, prevP, prevPdf, prevDelta);
         break;
       }
-      if (const Emitter* e = si.emitter(); e && showEmitters) {
+      if (const Emitter* e = si.shape->emitter(); e && showEmitters) {
         const Spectrum Le = e->eval(si, -ray.d);
         if (!isBlack(Le)) {
           float w = 1.f;
@@ -68,7 +68,7 @@ class PathTracer final : public Integrator {
       // strictNormals: stop where the geometric and the shading normal put the incoming
       // direction on different sides (Mitsuba 0.6 path tracer).
       if (strictNormals_ && glm::dot(ray.d, si.ng) * Frame::cosTheta(si.wi) >= 0.f) break;
-      const BSDF* bsdf = si.bsdf();
+      const BSDF* bsdf = si.shape->bsdf();
 
       if (bsdf->hasSmoothLobe()) L += beta * directLight(scene, si, *bsdf, sampler);
 

@@ -1,4 +1,7 @@
-// A ray-surface hit with everything shading needs.
+// A ray-surface hit with everything shading needs. It is plain geometry (points, normals,
+// frames, uv) plus a pointer to the shape that was hit, so it has a layer of its own just above
+// math, below everything that takes it: textures, BSDFs, emitters, shapes and the accel. The
+// hit's BSDF and emitter are its shape's: si.shape->bsdf(), si.shape->emitter().
 #pragma once
 #include "core/math/frame.h"
 #include "core/math/vec.h"
@@ -6,8 +9,6 @@
 namespace lp {
 
 class Shape;
-class BSDF;
-class Emitter;
 
 struct SurfaceInteraction {
   Point3 p{0.f};
@@ -25,8 +26,6 @@ struct SurfaceInteraction {
   Vec3 toWorld(const Vec3& v) const { return shading.toWorld(v); }
   // The geometric normal in the shading frame (for the adjoint shading-normal correction).
   Vec3 ngLocal() const { return shading.toLocal(ng); }
-  const BSDF* bsdf() const;
-  const Emitter* emitter() const;
 };
 
 }  // namespace lp
