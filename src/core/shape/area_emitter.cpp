@@ -1,5 +1,7 @@
 // `area`: a one-sided surface emitter attached to a shape (Mitsuba 0.6: emits on the side the
-// normal points to). Radiance may be a texture.
+// normal points to). Radiance may be a texture. It lives with the shapes rather than in emitter/
+// because it samples its shape's surface: the emitter layer sits below the shapes (a shape holds
+// and checks its emitter), and this is the one emitter that needs a shape's geometry.
 #include "core/emitter/emitter.h"
 #include "core/math/frame.h"
 #include "core/math/warp.h"
