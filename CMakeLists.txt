@@ -37,6 +37,7 @@ function(add_plugin name)
 endfunction()
 
 add_subdirectory(src/core)
+add_subdirectory(src/metrics)
 add_subdirectory(src/plugins)
 add_subdirectory(src/app)
 add_subdirectory(tools)

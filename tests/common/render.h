@@ -1,11 +1,12 @@
 // Rendering helpers for tests: load a scene file with -D style defines and render it in
-// process with a given integrator, spp, seed and thread count.
+// process with a given integrator, spp, seed and thread count. Tests that include this link
+// lightpath-metrics (the bias test).
 #pragma once
 #include "common/paths.h"
-#include "core/image/compare.h"
 #include "core/image/image.h"
 #include "core/render/renderer.h"
 #include "core/scene/builder.h"
+#include "metrics/compare.h"
 #include <memory>
 #include <string>
 #include <tbb/global_control.h>

@@ -1,2 +1,2 @@
 add_executable(lpdiff main.cpp report.cpp)
-target_link_libraries(lpdiff PRIVATE lightpath-core Boost::program_options)
+target_link_libraries(lpdiff PRIVATE lightpath-metrics Boost::program_options)

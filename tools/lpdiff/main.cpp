@@ -1,8 +1,8 @@
 // lpdiff: error metrics between two images, and the bias test against a reference with halves.
 // Exit status: 0 = success / pass, 1 = bias test failed, 2 = any error (bad input, unreadable file).
 #include "core/error.h"
-#include "core/image/compare.h"
 #include "core/image/image.h"
+#include "metrics/compare.h"
 #include "report.h"
 #include <boost/program_options.hpp>
 #include <iostream>

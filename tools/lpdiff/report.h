@@ -1,6 +1,6 @@
 // Text output of lpdiff: the help text (with every formula) and the metrics table.
 #pragma once
-#include "core/image/compare.h"
+#include "metrics/compare.h"
 #include <iosfwd>
 #include <string>
 

@@ -2,7 +2,7 @@
 // bias test of ../shared/references/README.md with two path renders standing in for the
 // reference and its halves. Label slow: path needs many samples here (see below).
 #include "common/paths.h"
-#include "core/image/compare.h"
+#include "metrics/compare.h"
 #include "render_helpers.h"
 #include <gtest/gtest.h>
 

@@ -1,7 +1,8 @@
 lp_add_test(test_image LABELS unit SOURCES
   image_io_test.cpp image_write_test.cpp image_truncation_test.cpp compare_test.cpp bias_test_test.cpp
   shared_references_test.cpp lpdiff_test.cpp stb_writer.cpp)
-# The tests write JPEG/HDR/half-float files with stb and OpenEXR directly, and run lpdiff.
+# compare_test and bias_test_test test lightpath-metrics; the tests write JPEG/HDR/half-float files
+# with stb and OpenEXR directly, and run lpdiff.
 target_include_directories(test_image PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(test_image PRIVATE OpenEXR::OpenEXR)
+target_link_libraries(test_image PRIVATE lightpath-metrics OpenEXR::OpenEXR)
 add_dependencies(test_image lpdiff)

@@ -1,6 +1,6 @@
 // The bias test: hand-computed arithmetic, and both sides on synthetic noisy renders.
 #include "core/error.h"
-#include "core/image/compare.h"
+#include "metrics/compare.h"
 #include "test_images.h"
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Metrics and block averages on images small enough to compute by hand.
 #include "core/error.h"
-#include "core/image/compare.h"
+#include "metrics/compare.h"
 #include "test_images.h"
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The independent references in ../shared/references: each is the average of its two halves,
 // and its channel means are the ones README.md states.
 #include "common/paths.h"
-#include "core/image/compare.h"
 #include "core/image/image.h"
+#include "metrics/compare.h"
 #include <gtest/gtest.h>
 #include <fstream>
 #include <sstream>

@@ -1,5 +1,5 @@
 // Image metrics, block averages and difference images (formulas in compare.h).
-#include "core/image/compare.h"
+#include "metrics/compare.h"
 #include "core/error.h"
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 // ratio is 1 + bias^2 / (s^2/2 + r^2/2) on average. Averaging over B x B blocks divides the noise
 // variances by about B^2 but keeps a spatially coherent bias whole.
 #include "core/error.h"
-#include "core/image/compare.h"
+#include "metrics/compare.h"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
