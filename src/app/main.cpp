@@ -1,5 +1,6 @@
 // lightpath: the command-line renderer.
 #include "options.h"
+#include "overrides.h"
 #include "core/error.h"
 #include "core/image/image.h"
 #include "core/log.h"
@@ -49,14 +50,15 @@ void printStatistics(const RenderResult& r, const Image& img) {
 
 int renderScene(const std::string& path, const app::Options& o) {
   XmlNodePtr root = parseSceneFile(path, o.defines);
-  overrideIntegrator(*root, o.integrator);
-  if (o.strategies) setIntegratorSwitch(*root, "strategies");
+  app::overrideIntegrator(*root, o.integrator);
+  if (o.strategies) app::setIntegratorSwitch(*root, "strategies");
   const std::vector<LoadError> missing = missingPlugins(*root);
   if (!missing.empty()) {
     for (const auto& e : missing) std::cerr << e.describe() << "\n";
     std::cerr << "lightpath: " << missing.size() << " plugin(s) missing for " << path << "\n";
     return 1;
   }
+  app::addDefaultIntegrator(*root);
   std::shared_ptr<Scene> scene = buildScene(root);
   Sampler& sampler = scene->sensor().sampler();
   if (o.seed) sampler.setSeed(*o.seed);

@@ -1,7 +1,8 @@
-// Rendering helpers for tests: load a scene file with -D style defines and render it in
-// process with a given integrator, spp, seed and thread count. Tests that include this link
-// lightpath-metrics (the bias test).
+// Rendering helpers for tests: load a scene file with -D style defines the way the command line
+// does (-i, default integrator) and render it in process with a given integrator, spp, seed and
+// thread count. Tests that include this link lightpath-app-lib and lightpath-metrics.
 #pragma once
+#include "app/overrides.h"
 #include "common/paths.h"
 #include "core/image/image.h"
 #include "core/render/renderer.h"
@@ -24,9 +25,10 @@ struct RenderRequest {
 
 inline lp::RenderResult renderScene(const RenderRequest& r) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, size_t(r.threads));
-  lp::BuildOptions options;
-  options.integratorOverride = r.integrator;
-  std::shared_ptr<lp::Scene> scene = lp::loadScene(r.scene, r.defines, options);
+  lp::XmlNodePtr root = lp::parseSceneFile(r.scene, r.defines);
+  lp::app::overrideIntegrator(*root, r.integrator);
+  lp::app::addDefaultIntegrator(*root);
+  std::shared_ptr<lp::Scene> scene = lp::buildScene(root);
   scene->sensor().sampler().setSeed(r.seed);
   lp::RenderOptions ro;
   ro.spp = r.spp;

@@ -51,37 +51,6 @@ class Builder {
   std::map<const XmlNode*, bool> inProgress_;
 };
 
-}  // namespace
-
-void overrideIntegrator(XmlNode& root, const std::string& type) {
-  if (type.empty()) return;
-  for (XmlChild& child : root.children) {
-    if (child.node->kind == ObjectKind::Integrator) {
-      child.node->type = type;
-      child.node->props.setPluginType(type);
-      return;
-    }
-  }
-  auto node = std::make_shared<XmlNode>();
-  node->tag = "integrator";
-  node->kind = ObjectKind::Integrator;
-  node->type = type;
-  node->location = root.location;
-  node->props.setPluginType(type);
-  node->props.setLocation(root.location);
-  root.children.push_back(XmlChild{"", node, root.location});
-}
-
-void setIntegratorSwitch(XmlNode& root, const std::string& name) {
-  for (XmlChild& child : root.children)
-    if (child.node->kind == ObjectKind::Integrator) {
-      child.node->props.setBool(name, true, child.node->location);
-      return;
-    }
-  throw LoadError(root.location, "--" + name + " needs an integrator: the scene names none (use -i, e.g. -i bdpt)");
-}
-
-namespace {
 void collectMissing(const XmlNode& node, std::map<std::pair<int, std::string>, bool>& seen, std::vector<LoadError>& out) {
   if (node.kind != ObjectKind::Scene) {
     auto key = std::make_pair(int(node.kind), node.type);
@@ -107,19 +76,8 @@ std::vector<LoadError> missingPlugins(const XmlNode& root) {
   return out;
 }
 
-std::shared_ptr<Scene> buildScene(const XmlNodePtr& root, const BuildOptions& options) {
+std::shared_ptr<Scene> buildScene(const XmlNodePtr& root) {
   if (root->kind != ObjectKind::Scene) throw LoadError(root->location, "the root element must be <scene>");
-  overrideIntegrator(*root, options.integratorOverride);
-  bool hasIntegrator = false;
-  for (const XmlChild& c : root->children) hasIntegrator |= c.node->kind == ObjectKind::Integrator;
-  if (!hasIntegrator) {
-    // Mitsuba 0.6 falls back to its `direct` integrator; path with maxDepth 2 computes the
-    // same quantity (emitters seen directly plus direct illumination, with MIS).
-    overrideIntegrator(*root, "path");
-    for (XmlChild& c : root->children)
-      if (c.node->kind == ObjectKind::Integrator && !c.node->props.has("maxDepth")) c.node->props.setInt("maxDepth", 2, root->location);
-    logInfo("the scene names no integrator: using path with maxDepth 2 (direct illumination, as Mitsuba's default)");
-  }
   Builder builder;
   return std::dynamic_pointer_cast<Scene>(builder.instantiate(root));
 }
@@ -129,8 +87,8 @@ ObjectPtr buildObject(const XmlNodePtr& node) {
   return builder.instantiate(node);
 }
 
-std::shared_ptr<Scene> loadScene(const std::string& path, const Defines& defines, const BuildOptions& options) {
-  return buildScene(parseSceneFile(path, defines), options);
+std::shared_ptr<Scene> loadScene(const std::string& path, const Defines& defines) {
+  return buildScene(parseSceneFile(path, defines));
 }
 
 }  // namespace lp

@@ -10,18 +10,9 @@
 
 namespace lp {
 
-struct BuildOptions {
-  // -i NAME: replace the scene's integrator type (keeping its parameters), or add one.
-  std::string integratorOverride;
-};
-
-// Applies the integrator override to the tree (before plugins are listed or loaded).
-void overrideIntegrator(XmlNode& root, const std::string& type);
-// Sets the boolean parameter `name` to true on the scene's integrator (a command-line switch
-// such as --strategies). An integrator that does not read it gets the usual unused-parameter
-// warning. Throws LoadError when the scene names no integrator.
-void setIntegratorSwitch(XmlNode& root, const std::string& name);
-std::shared_ptr<Scene> buildScene(const XmlNodePtr& root, const BuildOptions& options = {});
+// Builds the scene the tree describes, as it is: nothing is added, so a scene that names no
+// integrator has none (the command line gives such a scene its default before building).
+std::shared_ptr<Scene> buildScene(const XmlNodePtr& root);
 // Creates a single object from a node (and its children); for tests and tools.
 ObjectPtr buildObject(const XmlNodePtr& node);
 
@@ -29,8 +20,7 @@ ObjectPtr buildObject(const XmlNodePtr& node);
 // the names that are available: so a user sees all that is missing at once.
 std::vector<LoadError> missingPlugins(const XmlNode& root);
 
-// Loads a scene file completely: parse, override, build. A scene without an integrator gets
-// `path` with maxDepth 2 (the equivalent of Mitsuba 0.6's default `direct`).
-std::shared_ptr<Scene> loadScene(const std::string& path, const Defines& defines = {}, const BuildOptions& options = {});
+// Parses a scene file and builds it (buildScene: as written).
+std::shared_ptr<Scene> loadScene(const std::string& path, const Defines& defines = {});
 
 }  // namespace lp
