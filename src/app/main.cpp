@@ -62,6 +62,7 @@ int renderScene(const std::string& path, const app::Options& o) {
   std::shared_ptr<Scene> scene = buildScene(root);
   Sampler& sampler = scene->sensor().sampler();
   if (o.seed) sampler.setSeed(*o.seed);
+  if (o.spp) sampler.setSampleCount(int(*o.spp));
   if (o.verbose) std::cerr << scene->toString();
   if (o.checkOnly) {
     if (!o.quiet) std::cerr << path << ": OK (" << scene->shapes().size() << " shapes, " << scene->emitters().size()
@@ -72,9 +73,8 @@ int renderScene(const std::string& path, const app::Options& o) {
   const std::string pngPath = fs::path(exrPath).replace_extension(".png").string();
 
   RenderOptions ro;
-  ro.spp = o.spp.value_or(0);
-  ro.sppGiven = o.spp.has_value();
   ro.timeLimit = o.timeLimit;
+  ro.stopAtSampleCount = o.spp.has_value();
   ro.progress = !o.quiet && !o.noProgress;
   ro.writeInterval = o.writeInterval;
 

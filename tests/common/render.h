@@ -30,9 +30,8 @@ inline lp::RenderResult renderScene(const RenderRequest& r) {
   lp::app::addDefaultIntegrator(*root);
   std::shared_ptr<lp::Scene> scene = lp::buildScene(root);
   scene->sensor().sampler().setSeed(r.seed);
+  scene->sensor().sampler().setSampleCount(int(r.spp));
   lp::RenderOptions ro;
-  ro.spp = r.spp;
-  ro.sppGiven = true;
   ro.progress = false;
   return lp::render(*scene, ro);
 }

@@ -1,4 +1,5 @@
 #include "core/render/renderer.h"
+#include "core/error.h"
 #include "core/render/progress.h"
 #include "core/scene/scene.h"
 #include <atomic>
@@ -71,10 +72,11 @@ RenderResult render(Scene& scene, const RenderOptions& options) {
   using Clock = std::chrono::steady_clock;
   Sensor& sensor = scene.sensor();
   Film& film = sensor.film();
+  if (!scene.integratorPtr()) throw LoadError("the scene has no integrator to render with");
   Integrator& integrator = scene.integrator();
-  const Sampler& prototype = sensor.sampler();
-  const uint32_t spp = options.spp ? options.spp : uint32_t(prototype.sampleCount());
-  const bool unlimited = options.timeLimit > 0.0 && !options.sppGiven;
+  Sampler& prototype = sensor.sampler();
+  const uint32_t spp = uint32_t(prototype.sampleCount());
+  const bool unlimited = options.timeLimit > 0.0 && !options.stopAtSampleCount;
 
   film.clear();
   std::vector<Tile> tiles = makeTiles(film);
@@ -114,10 +116,12 @@ RenderResult render(Scene& scene, const RenderOptions& options) {
     progress.update(double(pass + 1), elapsed());
     if (options.writeInterval > 0.0 && options.onIntermediate && elapsed() - lastWrite >= options.writeInterval) {
       lastWrite = elapsed();
+      prototype.setSampleCount(int(pass + 1));
       options.onIntermediate(develop(film, tiles, pass + 1), pass + 1, lastWrite);
     }
   }
   progress.finish(elapsed());
+  if (pass > 0) prototype.setSampleCount(int(pass));  // the image's count (nothing is written for 0)
   result.passes = pass;
   result.seconds = elapsed();
   result.counters = difference(totalCounters(), before);

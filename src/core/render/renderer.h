@@ -2,6 +2,10 @@
 // samples are keyed by (pixel, pass, seed) and tiles are merged in a fixed order, so the image
 // is the same for any thread count. Stops after the sample count, the time limit, or an
 // interrupt (Ctrl-C), always at a pass boundary.
+//
+// The number of passes has one owner, the sensor's sampler: render() takes its sampleCount
+// (the command line's --spp sets it) and leaves in it the number of passes the image holds, so
+// that whatever describes the image (the EXR header) names one sample count.
 #pragma once
 #include "core/image/image.h"
 #include "core/stats.h"
@@ -13,11 +17,13 @@ namespace lp {
 class Scene;
 
 struct RenderOptions {
-  uint32_t spp = 0;          // 0: the sampler's sampleCount
-  bool sppGiven = false;     // with a time limit: stop at spp too
+  // With a time limit: whole passes until it is spent, however many that is, unless
+  // stopAtSampleCount also stops at the sampler's sampleCount (--spp with --time-limit).
   double timeLimit = 0.0;    // seconds; 0 = none
+  bool stopAtSampleCount = false;
   bool progress = true;
   double writeInterval = 0.0;  // seconds between onIntermediate calls; 0 = never
+  // Gets each intermediate image; meanwhile the sampler's sampleCount is `passes`.
   std::function<void(const Image&, uint32_t passes, double seconds)> onIntermediate;
 };
 
@@ -29,6 +35,8 @@ struct RenderResult {
   bool interrupted = false;
 };
 
+// Renders the sampler's sampleCount passes (or what the time limit allows), then sets the
+// sampleCount to the passes rendered. Throws LoadError for a scene without an integrator.
 RenderResult render(Scene& scene, const RenderOptions& options);
 
 // Installs SIGINT/SIGTERM handlers that ask the running render to stop after its pass.

@@ -35,9 +35,8 @@ std::shared_ptr<lp::Scene> loadScene(const std::string& path, const lp::Defines&
 
 lp::Image render(lp::Scene& scene, uint32_t spp, uint64_t seed) {
   scene.sensor().sampler().setSeed(seed);
+  scene.sensor().sampler().setSampleCount(int(spp));
   lp::RenderOptions options;
-  options.spp = spp;
-  options.sppGiven = true;
   options.progress = false;
   return lp::render(scene, options).image;
 }

@@ -1,7 +1,7 @@
 // The lightpath executable's output options: -r writes the image while the render is still
 // running; --time-limit renders whole passes (the image equals a --spp render of as many
 // passes); -q prints nothing for a clean scene; -z prints no progress; the EXR header records
-// the spp and seed that were asked for.
+// the spp and seed that were asked for, and its sampler entry names the same sample count.
 #include "common/paths.h"
 #include "core/image/exr_io.h"
 #include "test_scenes.h"
@@ -83,6 +83,8 @@ TEST_F(LightpathOutput, HeaderRecordsTheSppAndSeedAsked) {
   ASSERT_EQ(run("-q --spp 3 --seed 42 -o " + exr + " " + scene_), 0) << err_;
   const lp::ImageMetadata md = lp::readEXRMetadata(exr);
   EXPECT_EQ(lookup(md, "lightpath.spp"), "3");
+  // The scene's sampler asks for 4; --spp replaced that, so the header says 3 everywhere.
+  EXPECT_EQ(lookup(md, "lightpath.sampler"), "independent[sampleCount=3, seed=42]");
   EXPECT_EQ(lookup(md, "lightpath.seed"), "42");
   EXPECT_EQ(lookup(md, "lightpath.invalidSamples"), "0");
   ASSERT_EQ(run("-q --spp 5 --seed 0 -o " + exr + " " + scene_), 0) << err_;
@@ -97,6 +99,7 @@ TEST_F(LightpathOutput, TimeLimitImageEqualsARenderOfTheSamePassCount) {
   const std::string spp = lookup(lp::readEXRMetadata(timed), "lightpath.spp");
   std::printf("  --time-limit 0.3 rendered %s passes\n", spp.c_str());
   ASSERT_GE(std::stoll(spp), 1);
+  EXPECT_EQ(lookup(lp::readEXRMetadata(timed), "lightpath.sampler"), "independent[sampleCount=" + spp + ", seed=9]");
   ASSERT_EQ(run("-q --spp " + spp + " --seed 9 -o " + fixed + " " + scene_), 0) << err_;
   const lp::Image a = lp::readImage(timed), b = lp::readImage(fixed);
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
@@ -133,7 +136,7 @@ TEST_F(LightpathOutput, WriteIntervalWritesAReadableImageDuringTheRender) {
   // Poll while the child runs. An intermediate file has no lightpath.invalidSamples (only the
   // final write knows the render's counters).
   bool seenWhileRunning = false;
-  std::string intermediateSpp;
+  std::string intermediateSpp, intermediateSampler;
   int status = 0;
   for (;;) {
     const pid_t done = waitpid(pid, &status, WNOHANG);
@@ -145,6 +148,7 @@ TEST_F(LightpathOutput, WriteIntervalWritesAReadableImageDuringTheRender) {
         if (lookup(md, "lightpath.invalidSamples") == "<absent>" && img.width == 32 && img.height == 32) {
           seenWhileRunning = true;
           intermediateSpp = lookup(md, "lightpath.spp");
+          intermediateSampler = lookup(md, "lightpath.sampler");
         }
       } catch (const std::exception&) {
         // Caught between the rename and the read: try again.
@@ -160,6 +164,7 @@ TEST_F(LightpathOutput, WriteIntervalWritesAReadableImageDuringTheRender) {
               lookup(final, "lightpath.spp").c_str());
   EXPECT_EQ(lookup(final, "lightpath.invalidSamples"), "0");
   EXPECT_LT(std::stoll(intermediateSpp), std::stoll(lookup(final, "lightpath.spp")));
+  EXPECT_EQ(intermediateSampler, "independent[sampleCount=" + intermediateSpp + ", seed=0]");
 }
 
 }  // namespace

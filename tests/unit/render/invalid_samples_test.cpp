@@ -56,9 +56,8 @@ TEST(SampleSink, OverflowingEmitterRadianceIsReportedAndThePixelsStayFinite) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
   // 1e39 is beyond float's range (3.4e38): the radiance becomes +Inf when it is stored.
   auto scene = lptest::buildFromXml(lptest::litRoomXml(), {{"radiance", "1e39"}, {"width", "16"}, {"height", "16"}});
+  scene->sensor().sampler().setSampleCount(2);
   lp::RenderOptions ro;
-  ro.spp = 2;
-  ro.sppGiven = true;
   ro.progress = false;
   const lp::RenderResult r = lp::render(*scene, ro);
   std::printf("  invalid samples %llu of %llu\n", (unsigned long long)r.counters.invalidSamples,
