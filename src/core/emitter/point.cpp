@@ -7,10 +7,6 @@
 namespace lp {
 namespace {
 
-/// point emitter
-/// - position (point, 0 0 0) or toWorld (transform): where the light sits
-/// - intensity (spectrum, 1): radiant intensity (W/sr)
-/// - samplingWeight (float, 1)
 class PointEmitter final : public Emitter {
  public:
   explicit PointEmitter(const Properties& props) {
@@ -54,6 +50,6 @@ class PointEmitter final : public Emitter {
 
 }  // namespace
 
-LP_REGISTER_BUILTIN(Emitter, "point", PointEmitter, "Isotropic point light.\n- position (point) or toWorld (transform): where it is\n- intensity (spectrum, 1): radiant intensity, W/sr\n- samplingWeight (float, 1)");
+LP_REGISTER_BUILTIN(Emitter, "point", PointEmitter, "Isotropic point light.\n- position (point, 0 0 0) or toWorld (transform): where it is\n- intensity (spectrum, 1): radiant intensity, W/sr\n- samplingWeight (float, 1)");
 
 }  // namespace lp

@@ -144,13 +144,7 @@ std::string Film::toString() const {
 }
 
 namespace {
-/// hdrfilm / ldrfilm
-/// - width (integer, 768), height (integer, 576)
-/// - cropOffsetX, cropOffsetY, cropWidth, cropHeight (integer): render a window only
-/// - (rfilter child, gaussian): reconstruction filter
-/// Output keys (fileFormat, pixelFormat, componentFormat, banner, attachLog, highQualityEdges,
-/// tonemapMethod, gamma, exposure, key, burn) are accepted; lightpath always writes a float32
-/// RGB EXR and an sRGB PNG.
+// hdrfilm and ldrfilm: the same film (their parameters are documented in the registrations).
 class HDRFilm final : public Film {
  public:
   using Film::Film;
@@ -161,9 +155,11 @@ LP_REGISTER_BUILTIN(Film, "hdrfilm", HDRFilm, "Film: float32 RGB EXR output with
                     "- width (integer, 768), height (integer, 576): resolution\n"
                     "- cropOffsetX, cropOffsetY, cropWidth, cropHeight (integer): render a window only\n"
                     "- (rfilter child, gaussian): reconstruction filter\n"
-                    "- fileFormat, pixelFormat, componentFormat, banner, attachLog, highQualityEdges: accepted, ignored");
+                    "- fileFormat, pixelFormat, componentFormat, banner, attachLog, highQualityEdges, and ldrfilm's "
+                    "tonemapMethod, gamma, exposure, key, burn: accepted, ignored");
 LP_REGISTER_BUILTIN(Film, "ldrfilm", HDRFilm, "Same as hdrfilm (lightpath writes EXR and PNG for both).\n"
                     "- width, height, crop window, rfilter: as hdrfilm\n"
-                    "- tonemapMethod, gamma, exposure, key, burn, banner: accepted, ignored");
+                    "- tonemapMethod, gamma, exposure, key, burn, and hdrfilm's fileFormat, pixelFormat, "
+                    "componentFormat, banner, attachLog, highQualityEdges: accepted, ignored");
 
 }  // namespace lp

@@ -5,8 +5,7 @@
 namespace lp {
 namespace {
 
-/// box filter
-/// - radius (float, 0.5): half-width in pixels
+// The filters' parameters are documented once, in the registrations at the end.
 class BoxFilter final : public ReconstructionFilter {
  public:
   explicit BoxFilter(const Properties& props) {
@@ -17,8 +16,6 @@ class BoxFilter final : public ReconstructionFilter {
   std::string toString() const override { return "box[radius=" + std::to_string(radius_) + "]"; }
 };
 
-/// tent filter
-/// - radius (float, 1): half-width in pixels
 class TentFilter final : public ReconstructionFilter {
  public:
   explicit TentFilter(const Properties& props) {
@@ -29,9 +26,6 @@ class TentFilter final : public ReconstructionFilter {
   std::string toString() const override { return "tent[radius=" + std::to_string(radius_) + "]"; }
 };
 
-/// gaussian filter
-/// - stddev (float, 0.5): standard deviation in pixels; the filter is cut at 4 stddev and
-///   shifted down so it reaches zero there
 class GaussianFilter final : public ReconstructionFilter {
  public:
   explicit GaussianFilter(const Properties& props) {

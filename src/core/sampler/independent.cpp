@@ -6,9 +6,6 @@
 namespace lp {
 namespace {
 
-/// independent sampler
-/// - sampleCount (integer, 4): samples per pixel
-/// - seed (integer, 0): base seed; the command line's --seed overrides it
 class IndependentSampler final : public Sampler {
  public:
   explicit IndependentSampler(const Properties& props) {

@@ -44,11 +44,6 @@ uint32_t sobolSecondDimension(uint32_t index) {
 
 float toUnit(uint32_t bits) { return std::min(float(bits >> 8) * 0x1p-24f, OneMinusEpsilon); }
 
-/// sobol sampler
-/// - sampleCount (integer, 4): samples per pixel
-/// - scramble (integer, -1): accepted for Mitsuba compatibility; scrambling is always on and
-///   keyed by the seed
-/// - seed (integer, 0): base seed; --seed overrides it
 class SobolSampler final : public Sampler {
  public:
   explicit SobolSampler(const Properties& props) {

@@ -10,12 +10,7 @@ namespace lp {
 
 namespace {
 
-/// perspective sensor
-/// - fov (float): field of view in degrees, along fovAxis; or focalLength (string, "50mm")
-/// - fovAxis (string, "x"): x, y, diagonal, smaller, larger
-/// - nearClip (float, 1e-2), farClip (float, 1e4)
-/// - toWorld (transform): camera to world (Mitsuba's lookat convention)
-/// - (film child, hdrfilm 768x576), (sampler child, independent 4 spp)
+// The pinhole camera; its parameters are documented once, in the registration below.
 class PerspectiveCamera final : public Sensor {
  public:
   explicit PerspectiveCamera(const Properties& props) {
@@ -146,7 +141,7 @@ LP_REGISTER_BUILTIN(Sensor, "perspective", PerspectiveCamera, "Pinhole perspecti
                     "- fov (float): field of view in degrees along fovAxis; or focalLength (string, 50mm, 35 mm equivalent on the diagonal)\n"
                     "- fovAxis (string, x): x, y, diagonal, smaller, larger\n"
                     "- nearClip (float, 0.01), farClip (float, 10000)\n"
-                    "- toWorld (transform): camera to world\n"
-                    "- (film child, hdrfilm), (sampler child, independent)");
+                    "- toWorld (transform, identity): camera to world (Mitsuba's lookat convention)\n"
+                    "- (film child, hdrfilm 768 x 576), (sampler child, independent with 4 samples)");
 
 }  // namespace lp

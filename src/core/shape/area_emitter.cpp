@@ -12,9 +12,6 @@
 namespace lp {
 namespace {
 
-/// area emitter
-/// - radiance (spectrum or texture, 1): emitted radiance on the front side
-/// - samplingWeight (float, 1): multiplies this emitter's share in light selection
 class AreaEmitter final : public Emitter {
  public:
   explicit AreaEmitter(const Properties& props) {

@@ -7,9 +7,6 @@
 namespace lp {
 namespace {
 
-/// disk shape
-/// - toWorld (transform, identity): places the unit disk
-/// - flipNormals (boolean, false)
 class DiskShape final : public Shape {
  public:
   explicit DiskShape(const Properties& props) {

@@ -38,17 +38,11 @@ TriangleMesh unitCube() {
   return m;
 }
 
-/// rectangle shape
-/// - toWorld (transform, identity): places the [-1,1]^2 square (normal +z)
-/// - flipNormals (boolean, false)
 class RectangleShape final : public MeshShape {
  public:
   explicit RectangleShape(const Properties& props) : MeshShape(props, unitRectangle(), "rectangle") {}
 };
 
-/// cube shape
-/// - toWorld (transform, identity): places the [-1,1]^3 cube (outward normals)
-/// - flipNormals (boolean, false)
 class CubeShape final : public MeshShape {
  public:
   explicit CubeShape(const Properties& props) : MeshShape(props, unitCube(), "cube") {}

@@ -9,10 +9,6 @@
 namespace lp {
 namespace {
 
-/// sphere shape
-/// - center (point, 0 0 0), radius (float, 1)
-/// - toWorld (transform): applied to center and radius (uniform scale only)
-/// - flipNormals (boolean, false): normals point inwards
 class SphereShape final : public Shape {
  public:
   explicit SphereShape(const Properties& props) {
@@ -125,6 +121,6 @@ class SphereShape final : public Shape {
 
 }  // namespace
 
-LP_REGISTER_BUILTIN(Shape, "sphere", SphereShape, "Analytic sphere (exact area; direct sampling of the visible cone).\n- center (point, 0 0 0), radius (float, 1)\n- toWorld (transform): applied to center and radius (uniform scale)\n- flipNormals (boolean, false)\n- (bsdf child, diffuse 0.5), (emitter child)");
+LP_REGISTER_BUILTIN(Shape, "sphere", SphereShape, "Analytic sphere (exact area; direct sampling of the visible cone).\n- center (point, 0 0 0), radius (float, 1)\n- toWorld (transform): applied to center and radius (uniform scale only)\n- flipNormals (boolean, false): normals point inwards\n- (bsdf child, diffuse 0.5), (emitter child)");
 
 }  // namespace lp
