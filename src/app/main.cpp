@@ -1,5 +1,6 @@
 // lightpath: the command-line renderer.
 #include "options.h"
+#include "overrides.h"
 #include "core/error.h"
 #include "core/image/image.h"
 #include "core/log.h"
@@ -49,17 +50,19 @@ void printStatistics(const RenderResult& r, const Image& img) {
 
 int renderScene(const std::string& path, const app::Options& o) {
   XmlNodePtr root = parseSceneFile(path, o.defines);
-  overrideIntegrator(*root, o.integrator);
-  if (o.strategies) setIntegratorSwitch(*root, "strategies");
+  app::overrideIntegrator(*root, o.integrator);
+  if (o.strategies) app::setIntegratorSwitch(*root, "strategies");
   const std::vector<LoadError> missing = missingPlugins(*root);
   if (!missing.empty()) {
     for (const auto& e : missing) std::cerr << e.describe() << "\n";
     std::cerr << "lightpath: " << missing.size() << " plugin(s) missing for " << path << "\n";
     return 1;
   }
+  app::addDefaultIntegrator(*root);
   std::shared_ptr<Scene> scene = buildScene(root);
   Sampler& sampler = scene->sensor().sampler();
   if (o.seed) sampler.setSeed(*o.seed);
+  if (o.spp) sampler.setSampleCount(int(*o.spp));
   if (o.verbose) std::cerr << scene->toString();
   if (o.checkOnly) {
     if (!o.quiet) std::cerr << path << ": OK (" << scene->shapes().size() << " shapes, " << scene->emitters().size()
@@ -70,9 +73,8 @@ int renderScene(const std::string& path, const app::Options& o) {
   const std::string pngPath = fs::path(exrPath).replace_extension(".png").string();
 
   RenderOptions ro;
-  ro.spp = o.spp.value_or(0);
-  ro.sppGiven = o.spp.has_value();
   ro.timeLimit = o.timeLimit;
+  ro.stopAtSampleCount = o.spp.has_value();
   ro.progress = !o.quiet && !o.noProgress;
   ro.writeInterval = o.writeInterval;
 

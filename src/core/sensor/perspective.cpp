@@ -3,39 +3,14 @@
 // We = 1 / (A cos^4 theta) with A the image-plane area at unit distance, so that the
 // importance of the whole film integrates to one.
 #include "core/plugin/builtin.h"
-#include "core/plugin/plugin.h"
 #include "core/sensor/sensor.h"
 #include <sstream>
 
 namespace lp {
 
-void Sensor::readFilmAndSampler(const Properties& props) {
-  auto films = props.children(ObjectKind::Film);
-  auto samplers = props.children(ObjectKind::Sampler);
-  if (films.size() > 1 || samplers.size() > 1)
-    throw LoadError(props.location(), "a sensor takes one <film> and one <sampler>");
-  if (films.empty()) {
-    Properties fp("hdrfilm");
-    fp.setLocation(props.location());
-    films.push_back(PluginRegistry::instance().create(ObjectKind::Film, "hdrfilm", fp));
-  }
-  if (samplers.empty()) {
-    Properties sp("independent");
-    sp.setLocation(props.location());
-    samplers.push_back(PluginRegistry::instance().create(ObjectKind::Sampler, "independent", sp));
-  }
-  film_ = std::dynamic_pointer_cast<Film>(films[0]);
-  sampler_ = std::dynamic_pointer_cast<Sampler>(samplers[0]);
-}
-
 namespace {
 
-/// perspective sensor
-/// - fov (float): field of view in degrees, along fovAxis; or focalLength (string, "50mm")
-/// - fovAxis (string, "x"): x, y, diagonal, smaller, larger
-/// - nearClip (float, 1e-2), farClip (float, 1e4)
-/// - toWorld (transform): camera to world (Mitsuba's lookat convention)
-/// - (film child, hdrfilm 768x576), (sampler child, independent 4 spp)
+// The pinhole camera; its parameters are documented once, in the registration below.
 class PerspectiveCamera final : public Sensor {
  public:
   explicit PerspectiveCamera(const Properties& props) {
@@ -166,7 +141,7 @@ LP_REGISTER_BUILTIN(Sensor, "perspective", PerspectiveCamera, "Pinhole perspecti
                     "- fov (float): field of view in degrees along fovAxis; or focalLength (string, 50mm, 35 mm equivalent on the diagonal)\n"
                     "- fovAxis (string, x): x, y, diagonal, smaller, larger\n"
                     "- nearClip (float, 0.01), farClip (float, 10000)\n"
-                    "- toWorld (transform): camera to world\n"
-                    "- (film child, hdrfilm), (sampler child, independent)");
+                    "- toWorld (transform, identity): camera to world (Mitsuba's lookat convention)\n"
+                    "- (film child, hdrfilm 768 x 576), (sampler child, independent with 4 samples)");
 
 }  // namespace lp

@@ -1,5 +1,7 @@
 // `area`: a one-sided surface emitter attached to a shape (Mitsuba 0.6: emits on the side the
-// normal points to). Radiance may be a texture.
+// normal points to). Radiance may be a texture. It lives with the shapes rather than in emitter/
+// because it samples its shape's surface: the emitter layer sits below the shapes (a shape holds
+// and checks its emitter), and this is the one emitter that needs a shape's geometry.
 #include "core/emitter/emitter.h"
 #include "core/math/frame.h"
 #include "core/math/warp.h"
@@ -10,9 +12,6 @@
 namespace lp {
 namespace {
 
-/// area emitter
-/// - radiance (spectrum or texture, 1): emitted radiance on the front side
-/// - samplingWeight (float, 1): multiplies this emitter's share in light selection
 class AreaEmitter final : public Emitter {
  public:
   explicit AreaEmitter(const Properties& props) {
