@@ -5,7 +5,8 @@ include(GoogleTest)
 function(lp_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "LABELS;SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE lightpath-core GTest::gtest_main)
+  # Every test may load scenes as the command line does (app overrides) and compare images.
+  target_link_libraries(${name} PRIVATE lightpath-core lightpath-app-lib lightpath-metrics GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     LIGHTPATH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LIGHTPATH_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -3,7 +3,7 @@
 #include "common/paths.h"
 #include "common/pixel_stats.h"
 #include "core/error.h"
-#include "core/image/compare.h"
+#include "metrics/compare.h"
 #include "core/render/renderer.h"
 #include "render_helpers.h"
 #include <gtest/gtest.h>
@@ -32,9 +32,8 @@ Rendered renderFile(const std::string& integrator, const std::string& path, Defi
     return {};
   }
   scene->sensor().sampler().setSeed(seed);
+  scene->sensor().sampler().setSampleCount(int(spp));
   RenderOptions ro;
-  ro.spp = spp;
-  ro.sppGiven = true;
   ro.progress = false;
   RenderResult r = render(*scene, ro);
   EXPECT_EQ(r.counters.invalidSamples, 0u) << path << " " << params;

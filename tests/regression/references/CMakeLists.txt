@@ -3,6 +3,3 @@
 lp_add_test(test_references LABELS slow TIMEOUT 1800 SOURCES reference_test.cpp)
 # The two veach-bidir pixels the bias test cannot judge at test spp, checked by quadrature.
 lp_add_test(test_veach_bidir_highlight LABELS regression SOURCES highlight_test.cpp)
-# common/render.h loads scenes as the command line does and runs the bias test.
-target_link_libraries(test_references PRIVATE lightpath-app-lib lightpath-metrics)
-target_link_libraries(test_veach_bidir_highlight PRIVATE lightpath-app-lib lightpath-metrics)

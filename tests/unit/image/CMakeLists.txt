@@ -4,5 +4,5 @@ lp_add_test(test_image LABELS unit SOURCES
 # compare_test and bias_test_test test lightpath-metrics; the tests write JPEG/HDR/half-float files
 # with stb and OpenEXR directly, and run lpdiff.
 target_include_directories(test_image PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(test_image PRIVATE lightpath-metrics OpenEXR::OpenEXR)
+target_link_libraries(test_image PRIVATE OpenEXR::OpenEXR)
 add_dependencies(test_image lpdiff)

@@ -30,6 +30,7 @@ LAYERS = [
     "integrator",  # the integrator interface
     "scene",       # the scene and its builder
     "bidir",       # bidirectional path machinery
+    "cache",       # PCBPT's importance cache (over bidir's vertices and the scene)
     "render",      # the render loop
 ]
 
