@@ -33,7 +33,7 @@ std::string isoTime() {
   return buf;
 }
 
-void printStatistics(const RenderResult& r, const Image& img) {
+void printStatistics(const RenderResult& r, const Image& img, const Integrator& integrator) {
   const double s = std::max(r.seconds, 1e-9);
   const uint64_t pixels = uint64_t(img.width) * img.height;
   std::ostringstream os;
@@ -45,6 +45,11 @@ void printStatistics(const RenderResult& r, const Image& img) {
      << double(r.counters.rays + r.counters.shadowRays) / s / 1e6 << " M/s)\n"
      << "  light-image splats  " << r.counters.splats << "\n"
      << "  invalid samples     " << r.counters.invalidSamples << " (NaN, Inf or negative; dropped)\n";
+  for (const auto& [name, value] : integrator.statistics()) {
+    std::string label = name;
+    label.resize(std::max<size_t>(label.size() + 1, 20), ' ');
+    os << "  " << label << value << "\n";
+  }
   std::cerr << os.str();
 }
 
@@ -92,6 +97,7 @@ int renderScene(const std::string& path, const app::Options& o) {
     if (r) {
       md.emplace_back("lightpath.invalidSamples", std::to_string(r->counters.invalidSamples));
       md.emplace_back("lightpath.interrupted", r->interrupted ? "true" : "false");
+      for (const auto& [k, v] : scene->integrator().statistics()) md.emplace_back("lightpath.stats." + k, v);
     }
     return md;
   };
@@ -113,7 +119,7 @@ int renderScene(const std::string& path, const app::Options& o) {
     writeEXR(extra, img, metadata(r.passes, r.seconds, &r));
   }
   if (!o.quiet) {
-    printStatistics(r, r.image);
+    printStatistics(r, r.image, scene->integrator());
     std::cerr << "Wrote " << exrPath << " and " << pngPath << "\n";
   }
   if (r.interrupted) {

@@ -16,8 +16,9 @@ void embreeError(void*, RTCError code, const char* message) {
   std::fprintf(stderr, "Embree error %d: %s\n", int(code), message ? message : "");
 }
 
-// User-geometry callbacks for analytic shapes (sphere, disk). lightpath only issues single
-// rays (rtcIntersect1/rtcOccluded1), so N is always 1.
+// User-geometry callbacks for analytic shapes (sphere, disk). Single-ray queries call them with
+// N = 1; the stream query (occluded with many rays) may hand them packets of N rays in
+// Embree's structure-of-arrays layout, read through the RTCRayN accessors.
 void analyticBounds(const RTCBoundsFunctionArguments* args) {
   const Shape* shape = static_cast<const Shape*>(args->geometryUserPtr);
   Point3 lo, hi;
@@ -47,13 +48,19 @@ void analyticIntersect(const RTCIntersectFunctionNArguments* args) {
 }
 
 void analyticOccluded(const RTCOccludedFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;
-  RTCRay* r = reinterpret_cast<RTCRay*>(args->ray);
   const Shape* shape = static_cast<const Shape*>(args->geometryUserPtr);
-  Ray ray{{r->org_x, r->org_y, r->org_z}, {r->dir_x, r->dir_y, r->dir_z}, r->tnear, r->tfar};
-  float t;
-  Point2 uv;
-  if (shape->intersect(ray, t, uv)) r->tfar = -Infinity;  // Embree's "occluded" marker
+  const unsigned N = args->N;
+  RTCRayN* rays = args->ray;
+  for (unsigned i = 0; i < N; ++i) {
+    if (!args->valid[i]) continue;
+    Ray ray{{RTCRayN_org_x(rays, N, i), RTCRayN_org_y(rays, N, i), RTCRayN_org_z(rays, N, i)},
+            {RTCRayN_dir_x(rays, N, i), RTCRayN_dir_y(rays, N, i), RTCRayN_dir_z(rays, N, i)},
+            RTCRayN_tnear(rays, N, i),
+            RTCRayN_tfar(rays, N, i)};
+    float t;
+    Point2 uv;
+    if (shape->intersect(ray, t, uv)) RTCRayN_tfar(rays, N, i) = -Infinity;  // Embree's "occluded" marker
+  }
 }
 
 }  // namespace
@@ -152,6 +159,31 @@ bool Accel::occluded(const Ray& ray) const {
   r.flags = 0;
   rtcOccluded1(impl_->scene, &ctx, &r);
   return r.tfar < 0.f;
+}
+
+void Accel::occluded(const Ray* rays, size_t n, uint8_t* blocked) const {
+  threadCounters().shadowRays += n;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  thread_local std::vector<RTCRay> stream;
+  stream.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    RTCRay& r = stream[i];
+    r.org_x = rays[i].o.x;
+    r.org_y = rays[i].o.y;
+    r.org_z = rays[i].o.z;
+    r.dir_x = rays[i].d.x;
+    r.dir_y = rays[i].d.y;
+    r.dir_z = rays[i].d.z;
+    r.tnear = rays[i].tMin;
+    r.tfar = rays[i].tMax;
+    r.time = 0.f;
+    r.mask = 0xFFFFFFFFu;
+    r.id = unsigned(i);
+    r.flags = 0;
+  }
+  if (n > 0) rtcOccluded1M(impl_->scene, &ctx, stream.data(), unsigned(n), sizeof(RTCRay));
+  for (size_t i = 0; i < n; ++i) blocked[i] = stream[i].tfar < 0.f ? 1 : 0;
 }
 
 }  // namespace lp

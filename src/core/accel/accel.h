@@ -1,6 +1,7 @@
 // Ray queries against the scene's shapes. The only module that includes Embree.
 #pragma once
 #include "core/math/vec.h"
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,9 @@ class Accel {
   bool intersect(const Ray& ray, RayHit& hit) const;
   // Any hit with tMin < t < tMax.
   bool occluded(const Ray& ray) const;
+  // The same for n rays at once (Embree's stream query, rtcOccluded1M): blocked[i] = 1 when
+  // rays[i] is occluded. For many rays from one region, e.g. a cache record's visibility.
+  void occluded(const Ray* rays, size_t n, uint8_t* blocked) const;
 
  private:
   struct Impl;

@@ -8,6 +8,7 @@ void CdfTable::reset(size_t rows, size_t poolSize) {
   rows_ = rows;
   pool_ = poolSize;
   cdf_.assign(rows * poolSize, 0);
+  coarse_.assign(rows * blocks(), 0);
   empty_.assign(rows, 1);
 }
 
@@ -27,6 +28,8 @@ void CdfTable::setRow(size_t r, const float* w) {
     row[j] = uint16_t(std::lround(std::min(1.0, running / total) * Scale));
   }
   row[pool_ - 1] = uint16_t(Scale);
+  uint16_t* coarse = coarse_.data() + r * blocks();
+  for (size_t b = 1; b * BlockSize <= pool_; ++b) coarse[b - 1] = row[b * BlockSize - 1];
   empty_[r] = 0;
 }
 

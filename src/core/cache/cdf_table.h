@@ -17,7 +17,7 @@ class CdfTable {
   void reset(size_t rows, size_t poolSize);
   size_t rows() const { return rows_; }
   size_t poolSize() const { return pool_; }
-  size_t bytes() const { return cdf_.size() * sizeof(uint16_t) + empty_.size(); }
+  size_t bytes() const { return (cdf_.size() + coarse_.size()) * sizeof(uint16_t) + empty_.size(); }
 
   // Fills row r from non-negative weights (poolSize of them); a row whose weights are all zero
   // (or not finite) stays empty. Thread-safe for distinct rows.
@@ -34,12 +34,19 @@ class CdfTable {
   }
   // Row r's stored values: entry j - 1 is F_r(j) * Scale (non-empty rows only).
   const uint16_t* row(size_t r) const { return cdf_.data() + r * pool_; }
+  // Every BlockSize-th of them, contiguous (entry b - 1 is F_r(b * BlockSize)): a search first
+  // finds the block in this short array, then the index inside one block of row(), so each
+  // draw touches two cache lines per record instead of one per bisection step.
+  static constexpr size_t BlockSize = 32;
+  size_t blocks() const { return (pool_ + BlockSize - 1) / BlockSize; }
+  const uint16_t* coarseRow(size_t r) const { return coarse_.data() + r * blocks(); }
 
   static constexpr uint32_t Scale = 65535;  // F = stored / Scale
 
  private:
   size_t rows_ = 0, pool_ = 0;
   std::vector<uint16_t> cdf_;  // row r holds F_r(1) .. F_r(poolSize) (F_r(poolSize) = Scale)
+  std::vector<uint16_t> coarse_;  // row r holds F_r(BlockSize), F_r(2 BlockSize), ...
   std::vector<uint8_t> empty_;
 };
 

@@ -20,11 +20,10 @@ constexpr uint64_t EmitterStream = 0x7063627074000001ULL, SensorStream = 0x70636
                    JitterStream = 0x7063627074000003ULL;
 uint64_t streamIndex(uint32_t pass, size_t i) { return (uint64_t(pass) << 32) | uint64_t(i); }
 
-// The record's weight for one pool vertex: the luminance of the connection's throughput
-// without the record path's own prefix, times visibility (thesis, eq. 3.6: only this part of
-// the full path's contribution depends on the choice of the emitter subpath).
-float connectionWeight(const Scene& scene, const bidir::PathVertex& L, const bidir::PathVertex& R, bool recordBsdf,
-                       uint64_t& shadowRays) {
+// The record's weight for one pool vertex before visibility: the luminance of the connection's
+// throughput without the record path's own prefix (thesis, eq. 3.6: only this part of the full
+// path's contribution depends on the choice of the emitter subpath).
+float unoccludedWeight(const bidir::PathVertex& L, const bidir::PathVertex& R, bool recordBsdf) {
   const Vec3 d = R.p() - L.p();
   const float dist2 = glm::dot(d, d);
   if (!(dist2 > 0.f)) return 0.f;
@@ -34,10 +33,45 @@ float connectionWeight(const Scene& scene, const bidir::PathVertex& L, const bid
                (std::abs(Frame::cosTheta(woL)) * std::abs(Frame::cosTheta(woR)) / dist2);
   if (recordBsdf) v *= R.bsdf->eval(R.si, R.si.wi, woR, TransportMode::Radiance);
   const float w = luminance(v);
-  if (!(w > 0.f) || !std::isfinite(w)) return 0.f;
-  ++shadowRays;
-  if (scene.occluded(spawnRayBetween(L.p(), L.ng(), R.p(), R.ng()))) return 0.f;
-  return w;
+  return w > 0.f && std::isfinite(w) ? w : 0.f;
+}
+
+// Per-thread room for one record's row: weights, and the visibility rays of the non-zero ones.
+struct RowScratch {
+  std::vector<float> weights;
+  std::vector<Ray> rays;
+  std::vector<uint32_t> rayOwner;
+  std::vector<uint8_t> blocked;
+};
+
+// Fills w[j] for every pool vertex j: the unoccluded weight, zeroed where the connection is
+// blocked. Returns the number of shadow rays traced. With `stream`, the record's rays (which all
+// end at the record) go to Embree as one stream query; otherwise one query each.
+uint64_t recordRow(const Scene& scene, const EmitterPool& pool, const bidir::PathVertex& R, bool recordBsdf,
+                   bool stream, RowScratch& sc) {
+  const size_t P = pool.size();
+  sc.weights.resize(P);
+  sc.rays.clear();
+  sc.rayOwner.clear();
+  for (size_t j = 0; j < P; ++j) {
+    const bidir::PathVertex& L = pool.end(j);
+    const float w = unoccludedWeight(L, R, recordBsdf);
+    sc.weights[j] = w;
+    if (w > 0.f) {
+      sc.rays.push_back(spawnRayBetween(L.p(), L.ng(), R.p(), R.ng()));
+      sc.rayOwner.push_back(uint32_t(j));
+    }
+  }
+  const size_t n = sc.rays.size();
+  sc.blocked.resize(n);
+  if (stream) {
+    scene.occluded(sc.rays.data(), n, sc.blocked.data());
+  } else {
+    for (size_t i = 0; i < n; ++i) sc.blocked[i] = scene.occluded(sc.rays[i]) ? 1 : 0;
+  }
+  for (size_t i = 0; i < n; ++i)
+    if (sc.blocked[i]) sc.weights[sc.rayOwner[i]] = 0.f;
+  return n;
 }
 
 }  // namespace
@@ -97,15 +131,13 @@ void ImportanceCache::build(const Scene& scene, const Sampler& prototype, uint32
   t0 = Clock::now();
   const size_t R = recordVertices.size(), P = pool_.size();
   cdfs_.reset(P > 0 ? R : 0, P);
-  tbb::enumerable_thread_specific<std::vector<float>> rowWeights([&] { return std::vector<float>(P); });
+  tbb::enumerable_thread_specific<RowScratch> scratch;
   tbb::enumerable_thread_specific<uint64_t> rays(0);
   if (P > 0)
     tbb::parallel_for(size_t(0), R, [&](size_t r) {
-      std::vector<float>& w = rowWeights.local();
-      uint64_t traced = 0;
-      for (size_t j = 0; j < P; ++j) w[j] = connectionWeight(scene, pool_.end(j), recordVertices[r], s.recordBsdf, traced);
-      rays.local() += traced;
-      cdfs_.setRow(r, w.data());
+      RowScratch& sc = scratch.local();
+      rays.local() += recordRow(scene, pool_, recordVertices[r], s.recordBsdf, s.streamShadowRays, sc);
+      cdfs_.setRow(r, sc.weights.data());
     });
   std::vector<CacheRecord> records(R);
   for (size_t r = 0; r < R; ++r) records[r] = CacheRecord{recordVertices[r].p(), recordVertices[r].ng()};

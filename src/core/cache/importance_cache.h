@@ -26,6 +26,7 @@ struct CacheSettings {
   int knn = 6;                // records per query
   double uniformShare = 0.25; // u
   bool recordBsdf = false;    // include the record's BSDF in its distribution
+  bool streamShadowRays = true;  // a record's visibility rays as one Embree stream query
   bidir::WalkLimits sensorWalk, emitterWalk;
 };
 

@@ -15,6 +15,7 @@ ConnectionMixture::ConnectionMixture(const CdfTable& table, const size_t* rows, 
       uniform += w;
     } else {
       rows_[k_] = table.row(rows[i]);
+      coarse_[k_] = table.coarseRow(rows[i]);
       scaledWeights_[k_++] = w * (1.0 / CdfTable::Scale);
     }
   }
@@ -22,9 +23,25 @@ ConnectionMixture::ConnectionMixture(const CdfTable& table, const size_t* rows, 
 }
 
 size_t ConnectionMixture::sample(double xi, double& q) const {
-  // Largest j in [0, P) with Q(j) <= xi: Q(lo) <= xi < Q(hi) throughout.
+  // Invariant: Q(lo) <= xi < Q(hi). First between block boundaries b * BlockSize (read from the
+  // coarse rows), then inside the one block (read from the full rows).
+  constexpr size_t B = CdfTable::BlockSize;
   size_t lo = 0, hi = pool_;
   double qLo = 0.0, qHi = 1.0;
+  size_t bLo = 0, bHi = (pool_ + B - 1) / B;
+  while (bHi - bLo > 1) {
+    const size_t b = bLo + (bHi - bLo) / 2;  // 0 < b * B < P
+    const double qb = combine(b * B, [&](int i) { return coarse_[i][b - 1]; });
+    if (qb <= xi) {
+      bLo = b;
+      qLo = qb;
+    } else {
+      bHi = b;
+      qHi = qb;
+    }
+  }
+  lo = bLo * B;
+  hi = std::min(bHi * B, pool_);
   while (hi - lo > 1) {
     const size_t mid = lo + (hi - lo) / 2;
     const double qMid = cdf(mid);

@@ -32,15 +32,23 @@ class ConnectionMixture {
   double cdf(size_t j) const {
     if (j == 0) return 0.0;
     if (j >= pool_) return 1.0;
-    double q = uniformPerIndex_ * double(j);
-    for (int i = 0; i < k_; ++i) q += scaledWeights_[i] * double(rows_[i][j - 1]);
-    return q;
+    return combine(j, [&](int i) { return rows_[i][j - 1]; });
   }
 
  private:
+  // Q(j) from the records' stored values at j. The block search and the fine search both come
+  // here, so a block boundary's Q is the same double whichever array it was read from.
+  template <class Stored>
+  double combine(size_t j, Stored stored) const {
+    double q = uniformPerIndex_ * double(j);
+    for (int i = 0; i < k_; ++i) q += scaledWeights_[i] * double(stored(i));
+    return q;
+  }
+
   // The non-empty records' rows with (1 - u) w_k / Scale; the uniform share and the weights of
   // empty records (which stand for the uniform distribution) folded into one term per index.
   const uint16_t* rows_[MaxNeighbours];
+  const uint16_t* coarse_[MaxNeighbours];
   double scaledWeights_[MaxNeighbours];
   int k_ = 0;
   double uniformPerIndex_ = 0.0;

@@ -57,10 +57,15 @@ class Integrator : public Object {
   virtual void preprocess(const Scene& scene, const Sampler& samplerPrototype) {}
   // Before each pass (one sample per pixel); may use all threads itself.
   virtual void beginPass(const Scene& scene, uint32_t pass, const Sampler& samplerPrototype) {}
+  // After each pass's pixels (the passes' own bookkeeping, e.g. timing).
+  virtual void endPass(const Scene& scene, uint32_t pass) {}
   // One sample of `pixel`; the sampler was started for (pixel, pass).
   virtual void renderSample(const Scene& scene, const Vec2i& pixel, Sampler& sampler, SampleSink& sink) const = 0;
   // Parameters for the EXR header: (name, value) pairs.
   virtual std::vector<std::pair<std::string, std::string>> parameters() const { return {}; }
+  // The integrator's own figures of the render so far, as (name, value) pairs: printed in the
+  // statistics block and written to the EXR header as lightpath.stats.<name>.
+  virtual std::vector<std::pair<std::string, std::string>> statistics() const { return {}; }
   // Extra images (debug outputs such as per-strategy images) after `passes` passes.
   virtual std::vector<std::pair<std::string, Image>> extraImages(uint32_t passes) const { return {}; }
 };

@@ -109,6 +109,7 @@ RenderResult render(Scene& scene, const RenderOptions& options) {
           }
       }
     });
+    integrator.endPass(scene, pass);
     for (Tile& t : tiles) {
       film.addSplats(t.splats);
       t.splats.clear();

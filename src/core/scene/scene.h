@@ -24,6 +24,7 @@ class Scene : public Object {
 
   bool intersect(const Ray& ray, SurfaceInteraction& si) const;
   bool occluded(const Ray& ray) const { return accel_->occluded(ray); }
+  void occluded(const Ray* rays, size_t n, uint8_t* blocked) const { accel_->occluded(rays, n, blocked); }
 
   const std::vector<std::shared_ptr<Shape>>& shapes() const { return shapes_; }
   const std::vector<std::shared_ptr<Emitter>>& emitters() const { return emitters_; }

@@ -13,6 +13,8 @@
 #include "core/log.h"
 #include "core/plugin/plugin.h"
 #include "core/scene/scene.h"
+#include <algorithm>
+#include <chrono>
 #include <sstream>
 
 namespace lp {
@@ -28,6 +30,7 @@ class ProbabilisticConnections final : public Integrator {
     c.knn = int(props.getInt("knn", 6));
     c.uniformShare = props.getFloat("uniformShare", 0.25f);
     c.recordBsdf = props.getBool("recordBsdf", false);
+    c.streamShadowRays = props.getBool("streamShadowRays", true);
     misCounts_ = props.getString("misCounts", "correlated");
     if (c.emitterPaths < 1) props.fail("emitterPaths", "must be at least 1");
     if (connections_ < 1) props.fail("connections", "must be at least 1");
@@ -54,18 +57,55 @@ class ProbabilisticConnections final : public Integrator {
     images_.configure(scene.sensor().film(), options_.strategyImageLength());
     cache_.clear();
     saidWhy_ = false;
+    totals_ = Totals{};
   }
 
   void beginPass(const Scene& scene, uint32_t pass, const Sampler& prototype) override {
+    struct PixelClock {  // starts the pass's pixel time when beginPass returns, however it does
+      Clock::time_point& start;
+      ~PixelClock() { start = Clock::now(); }
+    } startPixels{pixelStart_};
     if (options_.maxLength() < 3) {
       // No path of at most two segments has a strategy with s >= 2 and t >= 2.
       sayOnce("paths of at most 2 segments (maxDepth) have no strategy the cache could make");
       return;
     }
     cache_.build(scene, prototype, pass, settings_);
+    const cache::CacheStats& st = cache_.stats();
+    ++totals_.builds;
+    totals_.records += st.records;
+    totals_.poolVertices += st.poolVertices;
+    totals_.maxBytes = std::max(totals_.maxBytes, st.bytes);
+    totals_.shadowRays += st.shadowRays;
+    totals_.emitterSeconds += st.emitterSeconds;
+    totals_.sensorSeconds += st.sensorSeconds;
+    totals_.cdfSeconds += st.cdfSeconds;
     if (!cache_.usable())
       sayOnce(cache_.stats().records == 0 ? "no sensor vertex t >= 2 that a connection can end at"
                                           : "no cached emitter vertex s >= 2 that a connection can end at");
+  }
+
+  void endPass(const Scene&, uint32_t) override {
+    totals_.pixelSeconds += std::chrono::duration<double>(Clock::now() - pixelStart_).count();
+    ++totals_.passes;
+  }
+
+  // Per pass (averages over the passes that built a cache), and the time split of the render.
+  std::vector<std::pair<std::string, std::string>> statistics() const override {
+    const double builds = double(std::max<uint64_t>(1, totals_.builds));
+    auto num = [](double v) {
+      std::ostringstream os;
+      os << v;
+      return os.str();
+    };
+    return {{"cacheRecordsPerPass", num(double(totals_.records) / builds)},
+            {"poolVerticesPerPass", num(double(totals_.poolVertices) / builds)},
+            {"cacheMemoryMB", num(double(totals_.maxBytes) / (1024.0 * 1024.0))},
+            {"cacheShadowRays", std::to_string(totals_.shadowRays)},
+            {"secondsEmitterPaths", num(totals_.emitterSeconds)},
+            {"secondsCachePaths", num(totals_.sensorSeconds)},
+            {"secondsCdfBuild", num(totals_.cdfSeconds)},
+            {"secondsPixels", num(totals_.pixelSeconds)}};
   }
 
   void renderSample(const Scene& scene, const Vec2i& pixel, Sampler& sampler, SampleSink& sink) const override {
@@ -96,6 +136,7 @@ class ProbabilisticConnections final : public Integrator {
                        {"knn", std::to_string(settings_.knn)},
                        {"uniformShare", std::to_string(settings_.uniformShare)},
                        {"recordBsdf", settings_.recordBsdf ? "true" : "false"},
+                       {"streamShadowRays", settings_.streamShadowRays ? "true" : "false"},
                        {"misCounts", misCounts_}});
     return p;
   }
@@ -151,6 +192,14 @@ class ProbabilisticConnections final : public Integrator {
   bidir::StrategyImages images_;
   cache::ImportanceCache cache_;
   bool saidWhy_ = false;
+
+  using Clock = std::chrono::steady_clock;
+  struct Totals {
+    uint64_t passes = 0, builds = 0, records = 0, poolVertices = 0, shadowRays = 0;
+    size_t maxBytes = 0;
+    double emitterSeconds = 0, sensorSeconds = 0, cdfSeconds = 0, pixelSeconds = 0;
+  } totals_;
+  Clock::time_point pixelStart_;
 };
 
 }  // namespace
@@ -166,4 +215,5 @@ LP_EXPORT_PLUGIN(integrator, "pcbpt", lp::ProbabilisticConnections,
                  "- knn (integer, 6): nearest cache records whose distributions a query mixes\n"
                  "- uniformShare (float, 0.25): defensive uniform share of the connection distribution (0: biased, warned)\n"
                  "- recordBsdf (boolean, false): include the record's own BSDF in its distribution\n"
+                 "- streamShadowRays (boolean, true): trace a record's visibility rays as one Embree stream query\n"
                  "- misCounts (string, correlated): correlated (thesis eq. 3.7, 3.8) or uncorrelated (M samples)")
