@@ -26,7 +26,10 @@ void StrategyRecorder::record(int s, int t, const Spectrum& value, const MisPath
     if (splat) sink_.splat(raster, weighted);
     else pixel_ += weighted;
   }
-  if (images_.enabled()) images_.add(s, t, raster, keep ? weighted : Spectrum(0.f), value, splat);
+  if (images_.enabled()) {
+    images_.add(s, t, raster, keep ? weighted : Spectrum(0.f), value, splat);
+    images_.addToPart(part_, raster, keep ? weighted : Spectrum(0.f), splat);
+  }
 }
 
 void runStrategies(const Scene& scene, const Subpaths& paths, const Point2& raster, Sampler& sampler,

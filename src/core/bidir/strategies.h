@@ -30,6 +30,8 @@ class StrategyRecorder {
   void record(int s, int t, const Spectrum& value, const MisPath& mis, const Point2& raster, bool splat);
   // The weighted samples kept for the pixel itself (not splatted).
   const Spectrum& pixelValue() const { return pixel_; }
+  // Later samples also go to this part image of StrategyImages (-1: none).
+  void setPart(int part) { part_ = part; }
 
  private:
   const BidirOptions& options_;
@@ -38,6 +40,7 @@ class StrategyRecorder {
   const StrategyCounts counts_;
   double* countScratch_;
   Spectrum pixel_{0.f};
+  int part_ = -1;
 };
 
 // Which strategies runStrategies evaluates.

@@ -4,12 +4,14 @@
 namespace lp {
 namespace bidir {
 
-void StrategyImages::configure(const Film& film, int maxLength) {
+void StrategyImages::configure(const Film& film, int maxLength, std::vector<std::string> parts) {
   offset_ = film.cropOffset();
   size_ = film.cropSize();
   maxLength_ = maxLength;
   splatScale_ = film.lightImageScale();
+  parts_ = maxLength > 0 ? std::move(parts) : std::vector<std::string>{};
   buffers_.clear();
+  partBuffers_.clear();
 }
 
 // Length k = s + t - 1 has the strategies s = 0 .. k (t = k + 1 - s >= 1); lengths are stored
@@ -40,6 +42,32 @@ void StrategyImages::add(int s, int t, const Point2& raster, const Spectrum& wei
   }
 }
 
+void StrategyImages::addToPart(int part, const Point2& raster, const Spectrum& weightedValue, bool splat) const {
+  if (part < 0 || part >= int(parts_.size())) return;
+  const Spectrum weighted = splat ? weightedValue * splatScale_ : weightedValue;
+  const int x = int(std::floor(raster.x)) - offset_.x, y = int(std::floor(raster.y)) - offset_.y;
+  if (x < 0 || y < 0 || x >= size_.x || y >= size_.y) return;
+  std::vector<double>& buf = partBuffers_.local();
+  const size_t pixels = size_t(size_.x) * size_.y;
+  if (buf.empty()) buf.assign(parts_.size() * pixels * 3, 0.0);
+  const size_t base = (size_t(part) * pixels + size_t(y) * size_.x + x) * 3;
+  for (int c = 0; c < 3; ++c) buf[base + c] += weighted[c];
+}
+
+Image StrategyImages::merged(const tbb::enumerable_thread_specific<std::vector<double>>& buffers, size_t offset,
+                             double scale) const {
+  const size_t n = size_t(size_.x) * size_.y * 3;
+  std::vector<double> sum(n, 0.0);
+  for (const std::vector<double>& buf : buffers) {
+    if (buf.empty()) continue;
+    const double* src = buf.data() + offset;
+    for (size_t i = 0; i < n; ++i) sum[i] += src[i];
+  }
+  Image img(size_.x, size_.y, 3);
+  for (size_t i = 0; i < n; ++i) img.pixels[i] = float(sum[i] * scale);
+  return img;
+}
+
 std::vector<std::pair<std::string, Image>> StrategyImages::images(uint32_t passes) const {
   std::vector<std::pair<std::string, Image>> out;
   if (!enabled()) return out;
@@ -49,19 +77,12 @@ std::vector<std::pair<std::string, Image>> StrategyImages::images(uint32_t passe
     for (int s = 0; s <= k; ++s) {
       const int t = k + 1 - s;
       const size_t idx = size_t(strategyIndex(s, t));
-      for (int kind = 0; kind < 2; ++kind) {
-        std::vector<double> sum(pixels * 3, 0.0);
-        for (const std::vector<double>& buf : buffers_) {
-          if (buf.empty()) continue;
-          const double* src = buf.data() + (idx * 2 + size_t(kind)) * pixels * 3;
-          for (size_t i = 0; i < pixels * 3; ++i) sum[i] += src[i];
-        }
-        Image img(size_.x, size_.y, 3);
-        for (size_t i = 0; i < pixels * 3; ++i) img.pixels[i] = float(sum[i] * scale);
+      for (int kind = 0; kind < 2; ++kind)
         out.emplace_back("s" + std::to_string(s) + "-t" + std::to_string(t) + (kind == 0 ? "-weighted" : "-unweighted"),
-                         std::move(img));
-      }
+                         merged(buffers_, (idx * 2 + size_t(kind)) * pixels * 3, scale));
     }
+  for (size_t p = 0; p < parts_.size(); ++p)
+    out.emplace_back("part-" + parts_[p], merged(partBuffers_, p * pixels * 3, scale));
   return out;
 }
 

@@ -17,13 +17,18 @@ namespace bidir {
 
 class StrategyImages {
  public:
-  // Images over the film's rendered crop window for path lengths 1 .. maxLength (0: none).
-  void configure(const Film& film, int maxLength);
+  // Images over the film's rendered crop window for path lengths 1 .. maxLength (0: none),
+  // plus one weighted image of every length for each name in `parts` (an integrator's split of
+  // its samples by where they come from, e.g. pcbpt's cache connections and bdpt strategies).
+  void configure(const Film& film, int maxLength, std::vector<std::string> parts = {});
   bool enabled() const { return maxLength_ > 0; }
   // Thread-safe: each thread writes its own buffers. Contributions of longer paths are ignored.
   // Light-image samples (splat) are scaled like the film scales them (Film::lightImageScale).
   void add(int s, int t, const Point2& raster, const Spectrum& weighted, const Spectrum& unweighted, bool splat) const;
-  // Images normalised by 1 / passes, named "s<s>-t<t>-weighted" and "s<s>-t<t>-unweighted".
+  // A weighted sample of part `part` (an index into configure's names; -1: none).
+  void addToPart(int part, const Point2& raster, const Spectrum& weighted, bool splat) const;
+  // Images normalised by 1 / passes, named "s<s>-t<t>-weighted" and "s<s>-t<t>-unweighted", and
+  // "part-<name>" for the parts.
   std::vector<std::pair<std::string, Image>> images(uint32_t passes) const;
 
  private:
@@ -32,7 +37,10 @@ class StrategyImages {
   Vec2i offset_{0}, size_{0};
   int maxLength_ = 0;
   float splatScale_ = 1.f;
-  mutable tbb::enumerable_thread_specific<std::vector<double>> buffers_;
+  std::vector<std::string> parts_;
+  mutable tbb::enumerable_thread_specific<std::vector<double>> buffers_, partBuffers_;
+  // Sums the threads' buffers at `offset` (one rgb image) into an image scaled by `scale`.
+  Image merged(const tbb::enumerable_thread_specific<std::vector<double>>& buffers, size_t offset, double scale) const;
 };
 
 }  // namespace bidir

@@ -185,3 +185,31 @@ TEST(PcbptIntegrator, BadParametersAreErrorsAtTheirLine) {
     }
   }
 }
+
+// With `strategies`, the part images split the image by where the samples come from: the
+// cache's connections and the strategies made as bdpt makes them. With a box filter (the
+// furnace's) they add up to the image, and the cache's part carries the inner paths.
+TEST(PcbptIntegrator, PartImagesAddUpToTheImage) {
+  std::string why;
+  auto scene = bdpttest::loadScene(furnace(), {{"integrator", "pcbpt"}, {"width", "16"}, {"height", "12"}, {"maxDepth", "4"}},
+                                   R"(<boolean name="strategies" value="true"/>)", why);
+  ASSERT_TRUE(scene) << why;
+  const Image img = bdpttest::render(*scene, 8, 5);
+  Image cache, bdpt;
+  for (auto& [name, image] : scene->integrator().extraImages(8)) {
+    if (name == "part-cache") cache = image;
+    if (name == "part-bdpt") bdpt = image;
+  }
+  ASSERT_EQ(cache.pixels.size(), img.pixels.size());
+  ASSERT_EQ(bdpt.pixels.size(), img.pixels.size());
+  double cacheTotal = 0, total = 0;
+  for (size_t i = 0; i < img.pixels.size(); ++i) {
+    EXPECT_NEAR(cache.pixels[i] + bdpt.pixels[i], img.pixels[i], 1e-5 * std::abs(img.pixels[i]) + 1e-6) << "value " << i;
+    cacheTotal += cache.pixels[i];
+    total += img.pixels[i];
+  }
+  // Paths of 3 and 4 segments (Le a^2 + Le a^3 = 0.375 of the 1.875 at maxDepth 4, albedo 0.5)
+  // have inner strategies; their weighted share is well above zero.
+  EXPECT_GT(cacheTotal / total, 0.05);
+  EXPECT_LT(cacheTotal / total, 0.2);
+}

@@ -241,19 +241,15 @@ const std::vector<BenchScene>& benchScenes() {
   return scenes;
 }
 // Where one integrator needs more samples than the scene's spp (for the reason at the top of the file).
-// pcbpt takes a quarter: a pcbpt pass costs about 4-7 bdpt passes on these scenes (docs/pcbpt.md),
-// and the bias test's ratio is normalised by the renders' own noise, so fewer samples weaken it
-// only through the 1% tolerance on the means, which a quarter of the samples still meets.
 uint32_t sppFor(const std::string& integrator, const BenchScene& scene) {
   if (integrator == "path" && scene.key == "veach-ajar") return 256;
-  if (integrator == "pcbpt") return scene.spp / 4;
   return scene.spp;
 }
 
 std::vector<RefCase> cases() {
   std::vector<RefCase> out;
   for (const lptest::IntegratorUnderTest& integrator : lptest::integratorsUnderTest())
-    for (const BenchScene& scene : benchScenes())
+    for (const BenchScene& scene : integrator.againstReferences ? benchScenes() : std::vector<BenchScene>{})
       out.push_back({integrator.name, scene.key, sppFor(integrator.name, scene)});
   return out;
 }

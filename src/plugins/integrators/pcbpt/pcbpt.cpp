@@ -54,7 +54,7 @@ class ProbabilisticConnections final : public Integrator {
   }
 
   void preprocess(const Scene& scene, const Sampler&) override {
-    images_.configure(scene.sensor().film(), options_.strategyImageLength());
+    images_.configure(scene.sensor().film(), options_.strategyImageLength(), {"cache", "bdpt"});
     cache_.clear();
     saidWhy_ = false;
     totals_ = Totals{};
@@ -122,8 +122,10 @@ class ProbabilisticConnections final : public Integrator {
     MisPath mis{store.mis, 0};
     StrategyRecorder recorder(options_, counts_, images_, sink, store.counts);
     const bool cached = cache_.usable();
+    recorder.setPart(PartBdpt);
     runStrategies(scene, paths, raster, sampler, options_, cached ? StrategySet::Boundary : StrategySet::All, mis,
                   recorder);
+    recorder.setPart(PartCache);
     if (cached) connectThroughCache(scene, paths, raster, sampler, mis, recorder);
     sink.add(raster, recorder.pixelValue());
   }
@@ -183,6 +185,10 @@ class ProbabilisticConnections final : public Integrator {
       }
     }
   }
+
+  // The two part images of `strategies`: samples of the cache's connections, and of the
+  // strategies bdpt makes the same way (all of them in a pass without a cache).
+  static constexpr int PartCache = 0, PartBdpt = 1;
 
   bidir::BidirOptions options_;
   cache::CacheSettings settings_;
