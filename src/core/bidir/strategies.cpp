@@ -20,6 +20,7 @@ void StrategyRecorder::record(int s, int t, const Spectrum& value, const MisPath
                               bool splat) {
   if (isBlack(value)) return;  // the connection functions fill `mis` for every non-black sample
   const double w = misWeight(mis.vertices, mis.n, s, counts_.fill(mis.n, countScratch_), options_.heuristic);
+  if (observer_) observer_->observe(s, t, value, mis, w);
   const Spectrum weighted = value * float(w);
   const bool keep = !options_.innerOnly || (s >= 2 && t >= 2);
   if (keep) {

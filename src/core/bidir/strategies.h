@@ -20,11 +20,22 @@ struct StrategyCounts {
   const double* fill(int n, double* scratch) const;
 };
 
+// Sees every sample a StrategyRecorder takes, with the full MIS view of its path: the seam
+// through which tests check the paths and weights of the integrators' own strategy loop.
+class StrategyObserver {
+ public:
+  virtual ~StrategyObserver() = default;
+  // The unweighted sample of strategy (s, t) (never black), its path and its MIS weight.
+  virtual void observe(int s, int t, const Spectrum& value, const MisPath& mis, double weight) = 0;
+};
+
 // Takes the samples of one pixel sample's strategies.
 class StrategyRecorder {
  public:
   StrategyRecorder(const BidirOptions& options, const StrategyCounts& counts, const StrategyImages& images,
                    SampleSink& sink, double* countScratch);
+  // Tests only; the integrators leave it unset. Not owned.
+  void setObserver(StrategyObserver* observer) { observer_ = observer; }
   // The unweighted sample f / p of strategy (s, t) (black: no path; otherwise `mis` holds its
   // path), at film position `raster`; splat: a light-image sample (t = 1) anywhere on the film.
   void record(int s, int t, const Spectrum& value, const MisPath& mis, const Point2& raster, bool splat);
@@ -37,6 +48,7 @@ class StrategyRecorder {
   SampleSink& sink_;
   const StrategyCounts counts_;
   double* countScratch_;
+  StrategyObserver* observer_ = nullptr;
   Spectrum pixel_{0.f};
 };
 

@@ -1,15 +1,14 @@
 // MIS weights of real bidirectional paths: random sensor and emitter subpaths in small scenes
 // (area light, point light, directional light, constant environment, mirror and glass
-// spheres), every strategy (s, t) the bdpt plugin evaluates, and for each sampled path
+// spheres), every strategy (s, t) of bdpt's own strategy loop (bidir::runStrategies, through the
+// recorder seam of recorded_strategies.h), and for each sampled path
 //  - the weights of all its strategies sum to one (balance and power, with and without counts);
 //  - the densities the walks and the connection recorded agree with densities recomputed from
 //    the finished path, vertex by vertex (so the bookkeeping across connections is right).
-#include "core/bidir/connect.h"
 #include "core/bidir/densities.h"
-#include "core/bidir/walk.h"
-#include "core/emitter/emitter.h"
 #include "core/scene/builder.h"
 #include "core/xml/xml.h"
+#include "recorded_strategies.h"
 #include <gtest/gtest.h>
 #include <map>
 #include <vector>
@@ -119,60 +118,40 @@ void expectWeightsSumToOne(const MisPath& mis, const std::string& what) {
     }
 }
 
+// Runs `samples` pixel samples of bdpt's own walks and strategy loop (recorded_strategies.h), once
+// with next-event estimation and once with s = 1 through the emitter walk's y_0, and checks
+// every sample the recorder takes.
 Checked checkScene(const std::string& xml, int samples) {
   auto scene = buildScene(parseSceneString(xml, "bidir-test.xml"));
   auto sampler = scene->sensor().sampler().clone();
-  const int maxDepth = 6;
-  std::vector<PathVertex> z(static_cast<size_t>(maxDepth + 1));
-  std::vector<PathVertex> y(static_cast<size_t>(maxDepth));
-  std::vector<MisVertex> misStore(size_t(2 * maxDepth + 2));
   Checked checked;
-  for (int i = 0; i < samples; ++i) {
-    const Vec2i pixel(i % 16, (i / 16) % 16);
-    sampler->startPixelSample(pixel, uint32_t(i));
-    const Point2 raster = Point2(pixel) + sampler->next2D();
-    Ray ray;
-    const Spectrum w = scene->sensor().sampleRay(raster, sampler->next2D(), ray);
-    const int nz = traceSensorPath(*scene, ray, w, *sampler, {maxDepth + 1, 3}, z.data());
-    const int ny = traceEmitterPath(*scene, *sampler, {maxDepth, 3}, y.data());
-    PathVertex made;
-    MisPath mis{misStore.data(), 0, &made};
-    // Records one strategy's path: x = y_0 .. y_{s-1} z_{t-1} .. z_0.
-    auto check = [&](int s, int t, const Spectrum& value, const Emitter* e, bool madeLight, bool madeSensor) {
-      if (isBlack(value) || mis.n == 0) return;
-      std::vector<PathVertex> x;
-      for (int k = 0; k < s; ++k) x.push_back(k == 0 && madeLight ? made : y[size_t(k)]);
-      for (int k = t - 1; k >= 0; --k) x.push_back(k == 0 && madeSensor ? made : z[size_t(k)]);
-      const std::string what = "sample " + std::to_string(i) + " (s=" + std::to_string(s) + ", t=" + std::to_string(t) + ")";
-      expectWeightsSumToOne(mis, what);
-      DensityStats stats;
-      expectDensitiesMatch(*scene, x, e ? *e : *x[0].emitter, mis, what, stats);
-      checked.compared += stats.compared;
-      checked.tight += stats.tight;
-      ++checked.paths;
-      ++checked.perStrategy[{s, t}];
-      for (int k = 0; k < mis.n; ++k)
-        if (mis.vertices[k].delta) {
-          ++checked.withDelta;
-          break;
-        }
-    };
-    for (int t = 2; t <= nz; ++t) {
-      const PathVertex& C = z[size_t(t - 1)];
-      if (C.kind == VertexKind::Environment)
-        for (const Emitter* e : scene->infiniteEmitters()) check(0, t, connectEmitterHit(*scene, z.data(), t, *e, mis), e, false, false);
-      else if (C.emitter)
-        check(0, t, connectEmitterHit(*scene, z.data(), t, *C.emitter, mis), C.emitter, false, false);
-      if (C.kind != VertexKind::Surface || t > maxDepth) continue;
-      check(1, t, connectDirect(*scene, z.data(), t, *sampler, mis), nullptr, true, false);
-      if (ny >= 1 && y[0].emitter->isOnSurface())
-        check(1, t, connectVertices(*scene, y.data(), 1, z.data(), t, mis), nullptr, false, false);
-      for (int s = 2; s <= ny && s + t - 1 <= maxDepth; ++s)
-        check(s, t, connectVertices(*scene, y.data(), s, z.data(), t, mis), nullptr, false, false);
-    }
-    for (int s = 1; s <= ny; ++s) {
-      Point2 where;
-      check(s, 1, connectSensor(*scene, y.data(), s, *sampler, where, mis), nullptr, false, true);
+  for (bool sampleDirect : {true, false}) {
+    BidirOptions options;
+    options.maxDepth = 6;
+    options.rrDepth = 3;
+    options.sampleDirect = sampleDirect;
+    lptest::StrategyRun run(*scene, options);
+    for (int i = 0; i < samples; ++i) {
+      const Vec2i pixel(i % 16, (i / 16) % 16);
+      sampler->startPixelSample(pixel, uint32_t(i) + (sampleDirect ? 0u : uint32_t(samples)));
+      run.pixelSample(pixel, *sampler, [&](const lptest::RecordedSample& r) {
+        const MisPath& mis = *r.mis;
+        const std::string what = "sample " + std::to_string(i) + (sampleDirect ? "" : " without sampleDirect") + " (s=" +
+                                 std::to_string(r.s) + ", t=" + std::to_string(r.t) + ")";
+        ASSERT_EQ(mis.n, int(r.x.size())) << what;
+        expectWeightsSumToOne(mis, what);
+        DensityStats stats;
+        expectDensitiesMatch(*scene, r.x, *r.emitter, mis, what, stats);
+        checked.compared += stats.compared;
+        checked.tight += stats.tight;
+        ++checked.paths;
+        ++checked.perStrategy[{r.s, r.t}];
+        for (int k = 0; k < mis.n; ++k)
+          if (mis.vertices[k].delta) {
+            ++checked.withDelta;
+            break;
+          }
+      });
     }
   }
   EXPECT_GE(double(checked.tight), 0.99 * double(checked.compared))
