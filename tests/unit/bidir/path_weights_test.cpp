@@ -71,20 +71,34 @@ void expectDensitiesMatch(const Scene& scene, const std::vector<PathVertex>& x, 
                           const std::string& what, DensityStats& stats) {
   const int n = int(x.size());
   // The walks measured directions from offset ray origins (ray_offset.h) and from sampled
-  // unit vectors, the recomputation between stored hit points: short segments and grazing
-  // cosines turn that float noise into relative differences of up to ~1e-3. A bookkeeping
-  // error (wrong neighbour, transport mode or measure) is off by factors, in most paths. So:
-  // every entry within 5% (hits on the analytic spheres carry the largest float error), and 99% (counted by the caller) within 1e-3.
-  // Segments shorter than 0.05 (hits near the box's corners) amplify the offset noise most; they
-  // take part in the 1e-3 count only.
-  auto shortSegmentNear = [&](int i) {
+  // unit vectors, the recomputation between stored hit points. A position error e (largest on
+  // the analytic spheres) moves a cosine by about e / d, so an entry next to a segment of length
+  // d that leaves or reaches a surface at cosine c carries a relative error of about e / (d c):
+  // measured here, about 2.5e-5 / (d c). A bookkeeping error (wrong neighbour, transport mode
+  // or measure) is off by factors, in most paths. So, per entry:
+  //  - within 1% when every segment near it has d c >= 0.01 (the largest difference measured
+  //    was 0.29%; closed_form_densities_test checks the plain-geometry case to 1e-4);
+  //  - within 5% otherwise (largest measured: 1.4%, a 0.08 segment at cosine 0.03);
+  //  - segments shorter than 0.05 (hits near the box's corners) amplify the offset noise most:
+  //    entries next to them take part only in the caller's count, 99% of all within 1e-3.
+  auto nearSegment = [&](int i, auto&& isBad) {
     for (int k = std::max(i - 2, 0); k < std::min(i + 2, n - 1); ++k)
-      if (!x[k].atInfinity() && !x[k + 1].atInfinity() && glm::length(x[k + 1].p() - x[k].p()) < 0.05f) return true;
+      if (!x[k].atInfinity() && !x[k + 1].atInfinity() && isBad(x[k], x[k + 1])) return true;
     return false;
   };
+  auto isShort = [](const PathVertex& a, const PathVertex& b) { return glm::length(b.p() - a.p()) < 0.05f; };
+  auto isIllConditioned = [](const PathVertex& a, const PathVertex& b) {
+    const Vec3 d = b.p() - a.p();
+    const float len = glm::length(d);
+    float cosine = 1.f;
+    if (a.hasNormal()) cosine = std::min(cosine, std::abs(glm::dot(a.ng(), d)) / len);
+    if (b.hasNormal()) cosine = std::min(cosine, std::abs(glm::dot(b.ng(), d)) / len);
+    return len * cosine < 0.01f;
+  };
   auto nearAt = [&](int i, double got, double want, const std::string& label) {
-    if (!shortSegmentNear(i)) {
-      EXPECT_NEAR(got, want, 5e-2 * std::abs(want) + 1e-12) << what << ": " << label;
+    if (!nearSegment(i, isShort)) {
+      const double tolerance = nearSegment(i, isIllConditioned) ? 5e-2 : 1e-2;
+      EXPECT_NEAR(got, want, tolerance * std::abs(want) + 1e-12) << what << ": " << label;
     }
     ++stats.compared;
     if (std::abs(got - want) <= 1e-3 * std::abs(want) + 1e-12) ++stats.tight;
