@@ -1,15 +1,14 @@
 // MIS weights of real bidirectional paths: random sensor and emitter subpaths in small scenes
 // (area light, point light, directional light, constant environment, mirror and glass
-// spheres), every strategy (s, t) the bdpt plugin evaluates, and for each sampled path
+// spheres), every strategy (s, t) of bdpt's own strategy loop (bidir::runStrategies, through the
+// recorder seam of recorded_strategies.h), and for each sampled path
 //  - the weights of all its strategies sum to one (balance and power, with and without counts);
 //  - the densities the walks and the connection recorded agree with densities recomputed from
 //    the finished path, vertex by vertex (so the bookkeeping across connections is right).
-#include "core/bidir/connect.h"
 #include "core/bidir/densities.h"
-#include "core/bidir/walk.h"
-#include "core/emitter/emitter.h"
 #include "core/scene/builder.h"
 #include "core/xml/xml.h"
+#include "recorded_strategies.h"
 #include <gtest/gtest.h>
 #include <map>
 #include <vector>
@@ -72,20 +71,34 @@ void expectDensitiesMatch(const Scene& scene, const std::vector<PathVertex>& x, 
                           const std::string& what, DensityStats& stats) {
   const int n = int(x.size());
   // The walks measured directions from offset ray origins (ray_offset.h) and from sampled
-  // unit vectors, the recomputation between stored hit points: short segments and grazing
-  // cosines turn that float noise into relative differences of up to ~1e-3. A bookkeeping
-  // error (wrong neighbour, transport mode or measure) is off by factors, in most paths. So:
-  // every entry within 5% (hits on the analytic spheres carry the largest float error), and 99% (counted by the caller) within 1e-3.
-  // Segments shorter than 0.05 (hits near the box's corners) amplify the offset noise most; they
-  // take part in the 1e-3 count only.
-  auto shortSegmentNear = [&](int i) {
+  // unit vectors, the recomputation between stored hit points. A position error e (largest on
+  // the analytic spheres) moves a cosine by about e / d, so an entry next to a segment of length
+  // d that leaves or reaches a surface at cosine c carries a relative error of about e / (d c):
+  // measured here, about 2.5e-5 / (d c). A bookkeeping error (wrong neighbour, transport mode
+  // or measure) is off by factors, in most paths. So, per entry:
+  //  - within 1% when every segment near it has d c >= 0.01 (the largest difference measured
+  //    was 0.29%; closed_form_densities_test checks the plain-geometry case to 1e-4);
+  //  - within 5% otherwise (largest measured: 1.4%, a 0.08 segment at cosine 0.03);
+  //  - segments shorter than 0.05 (hits near the box's corners) amplify the offset noise most:
+  //    entries next to them take part only in the caller's count, 99% of all within 1e-3.
+  auto nearSegment = [&](int i, auto&& isBad) {
     for (int k = std::max(i - 2, 0); k < std::min(i + 2, n - 1); ++k)
-      if (!x[k].atInfinity() && !x[k + 1].atInfinity() && glm::length(x[k + 1].p() - x[k].p()) < 0.05f) return true;
+      if (!x[k].atInfinity() && !x[k + 1].atInfinity() && isBad(x[k], x[k + 1])) return true;
     return false;
   };
+  auto isShort = [](const PathVertex& a, const PathVertex& b) { return glm::length(b.p() - a.p()) < 0.05f; };
+  auto isIllConditioned = [](const PathVertex& a, const PathVertex& b) {
+    const Vec3 d = b.p() - a.p();
+    const float len = glm::length(d);
+    float cosine = 1.f;
+    if (a.hasNormal()) cosine = std::min(cosine, std::abs(glm::dot(a.ng(), d)) / len);
+    if (b.hasNormal()) cosine = std::min(cosine, std::abs(glm::dot(b.ng(), d)) / len);
+    return len * cosine < 0.01f;
+  };
   auto nearAt = [&](int i, double got, double want, const std::string& label) {
-    if (!shortSegmentNear(i)) {
-      EXPECT_NEAR(got, want, 5e-2 * std::abs(want) + 1e-12) << what << ": " << label;
+    if (!nearSegment(i, isShort)) {
+      const double tolerance = nearSegment(i, isIllConditioned) ? 5e-2 : 1e-2;
+      EXPECT_NEAR(got, want, tolerance * std::abs(want) + 1e-12) << what << ": " << label;
     }
     ++stats.compared;
     if (std::abs(got - want) <= 1e-3 * std::abs(want) + 1e-12) ++stats.tight;
@@ -119,60 +132,40 @@ void expectWeightsSumToOne(const MisPath& mis, const std::string& what) {
     }
 }
 
+// Runs `samples` pixel samples of bdpt's own walks and strategy loop (recorded_strategies.h), once
+// with next-event estimation and once with s = 1 through the emitter walk's y_0, and checks
+// every sample the recorder takes.
 Checked checkScene(const std::string& xml, int samples) {
   auto scene = buildScene(parseSceneString(xml, "bidir-test.xml"));
   auto sampler = scene->sensor().sampler().clone();
-  const int maxDepth = 6;
-  std::vector<PathVertex> z(static_cast<size_t>(maxDepth + 1));
-  std::vector<PathVertex> y(static_cast<size_t>(maxDepth));
-  std::vector<MisVertex> misStore(size_t(2 * maxDepth + 2));
   Checked checked;
-  for (int i = 0; i < samples; ++i) {
-    const Vec2i pixel(i % 16, (i / 16) % 16);
-    sampler->startPixelSample(pixel, uint32_t(i));
-    const Point2 raster = Point2(pixel) + sampler->next2D();
-    Ray ray;
-    const Spectrum w = scene->sensor().sampleRay(raster, sampler->next2D(), ray);
-    const int nz = traceSensorPath(*scene, ray, w, *sampler, {maxDepth + 1, 3}, z.data());
-    const int ny = traceEmitterPath(*scene, *sampler, {maxDepth, 3}, y.data());
-    PathVertex made;
-    MisPath mis{misStore.data(), 0, &made};
-    // Records one strategy's path: x = y_0 .. y_{s-1} z_{t-1} .. z_0.
-    auto check = [&](int s, int t, const Spectrum& value, const Emitter* e, bool madeLight, bool madeSensor) {
-      if (isBlack(value) || mis.n == 0) return;
-      std::vector<PathVertex> x;
-      for (int k = 0; k < s; ++k) x.push_back(k == 0 && madeLight ? made : y[size_t(k)]);
-      for (int k = t - 1; k >= 0; --k) x.push_back(k == 0 && madeSensor ? made : z[size_t(k)]);
-      const std::string what = "sample " + std::to_string(i) + " (s=" + std::to_string(s) + ", t=" + std::to_string(t) + ")";
-      expectWeightsSumToOne(mis, what);
-      DensityStats stats;
-      expectDensitiesMatch(*scene, x, e ? *e : *x[0].emitter, mis, what, stats);
-      checked.compared += stats.compared;
-      checked.tight += stats.tight;
-      ++checked.paths;
-      ++checked.perStrategy[{s, t}];
-      for (int k = 0; k < mis.n; ++k)
-        if (mis.vertices[k].delta) {
-          ++checked.withDelta;
-          break;
-        }
-    };
-    for (int t = 2; t <= nz; ++t) {
-      const PathVertex& C = z[size_t(t - 1)];
-      if (C.kind == VertexKind::Environment)
-        for (const Emitter* e : scene->infiniteEmitters()) check(0, t, connectEmitterHit(*scene, z.data(), t, *e, mis), e, false, false);
-      else if (C.emitter)
-        check(0, t, connectEmitterHit(*scene, z.data(), t, *C.emitter, mis), C.emitter, false, false);
-      if (C.kind != VertexKind::Surface || t > maxDepth) continue;
-      check(1, t, connectDirect(*scene, z.data(), t, *sampler, mis), nullptr, true, false);
-      if (ny >= 1 && y[0].emitter->isOnSurface())
-        check(1, t, connectVertices(*scene, y.data(), 1, z.data(), t, mis), nullptr, false, false);
-      for (int s = 2; s <= ny && s + t - 1 <= maxDepth; ++s)
-        check(s, t, connectVertices(*scene, y.data(), s, z.data(), t, mis), nullptr, false, false);
-    }
-    for (int s = 1; s <= ny; ++s) {
-      Point2 where;
-      check(s, 1, connectSensor(*scene, y.data(), s, *sampler, where, mis), nullptr, false, true);
+  for (bool sampleDirect : {true, false}) {
+    BidirOptions options;
+    options.maxDepth = 6;
+    options.rrDepth = 3;
+    options.sampleDirect = sampleDirect;
+    lptest::StrategyRun run(*scene, options);
+    for (int i = 0; i < samples; ++i) {
+      const Vec2i pixel(i % 16, (i / 16) % 16);
+      sampler->startPixelSample(pixel, uint32_t(i) + (sampleDirect ? 0u : uint32_t(samples)));
+      run.pixelSample(pixel, *sampler, [&](const lptest::RecordedSample& r) {
+        const MisPath& mis = *r.mis;
+        const std::string what = "sample " + std::to_string(i) + (sampleDirect ? "" : " without sampleDirect") + " (s=" +
+                                 std::to_string(r.s) + ", t=" + std::to_string(r.t) + ")";
+        ASSERT_EQ(mis.n, int(r.x.size())) << what;
+        expectWeightsSumToOne(mis, what);
+        DensityStats stats;
+        expectDensitiesMatch(*scene, r.x, *r.emitter, mis, what, stats);
+        checked.compared += stats.compared;
+        checked.tight += stats.tight;
+        ++checked.paths;
+        ++checked.perStrategy[{r.s, r.t}];
+        for (int k = 0; k < mis.n; ++k)
+          if (mis.vertices[k].delta) {
+            ++checked.withDelta;
+            break;
+          }
+      });
     }
   }
   EXPECT_GE(double(checked.tight), 0.99 * double(checked.compared))
