@@ -1,9 +1,11 @@
 // Fresnel terms and named optical constants (core/bsdf/fresnel.h, core/bsdf/ior.h).
 #include "core/bsdf/fresnel.h"
 #include "core/bsdf/ior.h"
+#include "stat/common/fresnel_reference.h"
 #include <gtest/gtest.h>
 
 using namespace lp;
+namespace fresnelref = lptest::fresnelref;
 
 namespace {
 
@@ -88,6 +90,103 @@ TEST(IOR, Conductors) {
   EXPECT_GT(f.x, 0.8f);
   EXPECT_LT(f.z, 0.65f);
   EXPECT_FALSE(lookupConductor("Unobtainium", eta, k));
+}
+
+// Oblique incidence, against the reference forms of stat/common/fresnel_reference.h (written from
+// the textbooks, not from fresnel.cpp). Tolerance 1e-5 absolute: the code computes in double and
+// rounds to float (relative 6e-8), and the float input cosine carries a relative error of 6e-8
+// that dF/dcos (below 3 away from grazing) turns into less than 2e-7; 1e-5 leaves a margin of 50
+// while a wrong polarisation term is off by 1e-3 or more.
+constexpr double kFresnelTolerance = 1e-5;
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+double sq(double x) { return x * x; }
+
+// At Brewster's angle tan(theta_B) = n the reflected p-wave vanishes (Hecht sec. 4.6.3), and since
+// theta_i + theta_t = 90 degrees there, Rs = sin^2(theta_B - theta_t) = cos^2(2 theta_B) =
+// ((n^2 - 1) / (n^2 + 1))^2: the unpolarised reflectance is half of that.
+// Broken variant this rejects: rp written with the cosines swapped, (n cosT - cosI) / (n cosT +
+// cosI) = -rs. It agrees at normal incidence, with Snell's law, total reflection and reciprocity
+// (only ConductorLimits' k = 0 comparison saw it); the Brewster check printed
+// "fresnelDielectric(cos theta_B) is 0.147929, expected 0.0739645 (n 1.5)".
+TEST(Fresnel, BrewsterAngleReflectsOnlyTheSWave) {
+  for (double n : {1.5, 1.333, 2.4}) {
+    for (bool fromInside : {false, true}) {
+      const double rel = fromInside ? 1.0 / n : n;  // far side over incident side
+      const double thetaB = std::atan(rel);
+      const fresnelref::Reflectance ref = fresnelref::bySnellAngles(thetaB, rel);
+      ASSERT_LT(ref.p, 1e-20) << "the reference itself: no p reflection at Brewster's angle";
+      const double halfRs = 0.5 * sq((rel * rel - 1.0) / (rel * rel + 1.0));
+      ASSERT_NEAR(ref.unpolarised(), halfRs, 1e-15);
+      const float cosB = float(std::cos(thetaB));
+      const float F = fresnelDielectric(fromInside ? -cosB : cosB, float(n));
+      EXPECT_NEAR(F, halfRs, kFresnelTolerance)
+          << "fresnelDielectric(cos theta_B) is " << F << ", expected " << halfRs << " (n " << n
+          << (fromInside ? ", from inside)" : ")");
+      // A conductor with k = 0 is the same dielectric interface.
+      if (!fromInside) {
+        EXPECT_NEAR(fresnelConductor(cosB, Spectrum(float(n)), Spectrum(0.f)).x, halfRs, kFresnelTolerance) << n;
+      }
+    }
+  }
+}
+
+// n = 1.5 at 0, 30, 45, 60 and 80 degrees from outside, and from inside below and beyond the
+// critical angle (41.81 degrees). The rounded values (the reference's, to five places) are the
+// familiar ones for crown glass (4% at normal incidence, 5% at 45 degrees) and guard the
+// reference itself.
+TEST(Fresnel, DielectricAtObliqueAngles) {
+  const double n = 1.5;
+  struct Row {
+    double degrees, rounded;
+  };
+  const Row outside[] = {{0, 0.04}, {30, 0.04152}, {45, 0.05024}, {60, 0.08919}, {80, 0.38770}};
+  for (const Row& row : outside) {
+    const double theta = row.degrees * kDegree;
+    const double ref = row.degrees == 0 ? sq((n - 1) / (n + 1)) : fresnelref::bySnellAngles(theta, n).unpolarised();
+    ASSERT_NEAR(fresnelref::byAmplitudes(std::cos(theta), n).unpolarised(), ref, 1e-14) << row.degrees;
+    ASSERT_NEAR(ref, row.rounded, 5e-6) << row.degrees;
+    float cosT = 0.f;
+    EXPECT_NEAR(fresnelDielectric(float(std::cos(theta)), float(n), cosT), ref, kFresnelTolerance) << row.degrees;
+    EXPECT_NEAR(-cosT, std::sqrt(1.0 - sq(std::sin(theta) / n)), 1e-6) << row.degrees;
+  }
+  for (double degrees : {0.0, 20.0, 30.0, 40.0, 41.5, 42.0, 60.0, 85.0}) {
+    const double theta = degrees * kDegree;
+    const double ref = fresnelref::byAmplitudes(std::cos(theta), 1.0 / n).unpolarised();
+    if (degrees > 0 && degrees < 41.8) {
+      ASSERT_NEAR(fresnelref::bySnellAngles(theta, 1.0 / n).unpolarised(), ref, 1e-12);
+    }
+    if (degrees > 41.9) {
+      ASSERT_NEAR(ref, 1.0, 1e-14) << "total internal reflection";
+    }
+    // Near the critical angle F changes fast (dF/dcos ~ 1 / sqrt(cos - cos_c)): the float
+    // cosine's rounding is then the error, so compare at the float cosine the code receives.
+    const float c = float(std::cos(theta));
+    const double refAtFloat = fresnelref::byAmplitudes(double(c), 1.0 / n).unpolarised();
+    EXPECT_NEAR(fresnelDielectric(-c, float(n)), refAtFloat, kFresnelTolerance) << "inside at " << degrees;
+  }
+}
+
+// A conductor with the complex IORs of core/bsdf/ior.cpp (Johnson and Christy 1972, sampled at
+// 610, 550 and 465 nm), at oblique angles, per channel, against the complex amplitudes.
+// Broken variant this rejects: Schlick's approximation with the exact normal-incidence value,
+// F0 + (1 - F0) (1 - cos)^5. It is exact at normal and at grazing incidence and for the perfect
+// mirror "none" (only ConductorLimits' k = 0 comparison saw it); this test printed "Au channel 0
+// at 30 degrees: 0.922783 but the complex Fresnel equations give 0.922309".
+TEST(Fresnel, ConductorsWithTabulatedComplexIOR) {
+  for (const char* name : {"Au", "Cu", "Al"}) {
+    Spectrum eta, k;
+    ASSERT_TRUE(lookupConductor(name, eta, k));
+    for (double degrees : {0.0, 30.0, 45.0, 60.0, 75.0, 80.0, 88.0}) {
+      const float c = float(std::cos(degrees * kDegree));
+      const Spectrum F = fresnelConductor(c, eta, k);
+      for (int ch = 0; ch < 3; ++ch) {
+        const double ref = fresnelref::byAmplitudes(c, std::complex<double>(eta[ch], k[ch])).unpolarised();
+        EXPECT_NEAR(F[ch], ref, kFresnelTolerance)
+            << name << " channel " << ch << " at " << degrees << " degrees: " << F[ch]
+            << " but the complex Fresnel equations give " << ref;
+      }
+    }
+  }
 }
 
 }  // namespace
