@@ -63,6 +63,40 @@ struct Cell {
   double observed = 0.0, expected = 0.0;
 };
 
+// The cells of Chi2Options: row edges in cos(theta) about the pole, and the frame of the pole.
+// The default layout keeps the original arithmetic exactly (edges -1 + r * 2 / rows, no frame).
+struct CellLayout {
+  bool aligned = false;
+  Frame frame;
+  std::vector<double> rowEdges;  // rows + 1 increasing cosines from -1 to 1
+
+  explicit CellLayout(const Chi2Options& opts) {
+    aligned = bool(opts.cellCosEdge) || opts.cellAxis != Vec3(0.f, 0.f, 1.f);
+    if (aligned) frame = Frame(glm::normalize(opts.cellAxis));
+    const int rows = opts.cosThetaBins;
+    const double dc = 2.0 / rows;
+    rowEdges.resize(size_t(rows) + 1);
+    for (int r = 0; r <= rows; ++r)
+      rowEdges[r] = opts.cellCosEdge ? opts.cellCosEdge(double(r) / rows) : -1.0 + r * dc;
+    if (opts.cellCosEdge) {
+      rowEdges.front() = -1.0;
+      rowEdges.back() = 1.0;
+    }
+  }
+  // pdf() in the cells' frame (local directions about the pole).
+  std::function<double(const Vec3&)> inCellFrame(const std::function<double(const Vec3&)>& f) const {
+    if (!aligned) return f;
+    const Frame fr = frame;
+    return [f, fr](const Vec3& v) { return f(fr.toWorld(v)); };
+  }
+  Vec3 toCellFrame(const Vec3& dir) const { return aligned ? frame.toLocal(dir) : dir; }
+  int row(double z, int rows) const {
+    if (!aligned) return std::min(rows - 1, int((z + 1.0) * 0.5 * rows));
+    const auto it = std::upper_bound(rowEdges.begin(), rowEdges.end(), z);
+    return std::clamp(int(it - rowEdges.begin()) - 1, 0, rows - 1);
+  }
+};
+
 std::string table(const std::vector<Cell>& cells, int rows, int cols, bool expected) {
   std::ostringstream out;
   out.setf(std::ios::fixed);
@@ -81,12 +115,25 @@ std::string table(const std::vector<Cell>& cells, int rows, int cols, bool expec
 }  // namespace
 
 double integrateOverSphere(const std::function<double(const Vec3&)>& f, const Chi2Options& opts) {
+  const CellLayout layout(opts);
+  const std::function<double(const Vec3&)> g = layout.inCellFrame(f);
   double sum = 0.0;
-  const double dc = 2.0 / opts.cosThetaBins, dp = TwoPi / opts.phiBins;
+  const double dp = TwoPi / opts.phiBins;
   for (int i = 0; i < opts.cosThetaBins; ++i)
     for (int j = 0; j < opts.phiBins; ++j)
-      sum += integrateCell(f, -1.0 + i * dc, -1.0 + (i + 1) * dc, j * dp, (j + 1) * dp, opts);
+      sum += integrateCell(g, layout.rowEdges[i], layout.rowEdges[i + 1], j * dp, (j + 1) * dp, opts);
   return sum;
+}
+
+Chi2Options lobeAlignedCells(Chi2Options opts, const Vec3& axis, double width) {
+  opts.cellAxis = axis;
+  const double w2 = width * width;
+  // x = 1 - t = tau / (w^2 + tau) gives tau = w^2 x / (1 - x) and cos = (1 - tau) / (1 + tau).
+  opts.cellCosEdge = [w2](double t) {
+    const double x = 1.0 - t;
+    return (t - w2 * x) / (t + w2 * x);
+  };
+  return opts;
 }
 
 Chi2Result chi2Test(const DirectionSampler& sampler, const Chi2Options& opts) {
@@ -94,6 +141,7 @@ Chi2Result chi2Test(const DirectionSampler& sampler, const Chi2Options& opts) {
   const int rows = opts.cosThetaBins, cols = opts.phiBins;
   const double n = double(opts.sampleCount);
   std::vector<Cell> cells(size_t(rows) * cols);
+  const CellLayout layout(opts);
 
   // Histogram of the samples.
   PCG32 rng(opts.seed, 0x9e3779b97f4a7c15ULL);
@@ -116,10 +164,11 @@ Chi2Result chi2Test(const DirectionSampler& sampler, const Chi2Options& opts) {
       result.report = "sampled direction is not unit length (|wo| = " + std::to_string(len) + ")";
       return result;
     }
-    const double z = std::clamp(double(dir.z) / len, -1.0, 1.0);
-    double phi = std::atan2(double(dir.y), double(dir.x));
+    const Vec3 v = layout.toCellFrame(dir);
+    const double z = std::clamp(double(v.z) / len, -1.0, 1.0);
+    double phi = std::atan2(double(v.y), double(v.x));
     if (phi < 0.0) phi += TwoPi;
-    const int r = std::min(rows - 1, int((z + 1.0) * 0.5 * rows));
+    const int r = layout.row(z, rows);
     const int c = std::min(cols - 1, int(phi / TwoPi * cols));
     cells[size_t(r) * cols + c].observed += 1.0;
   }
@@ -127,10 +176,11 @@ Chi2Result chi2Test(const DirectionSampler& sampler, const Chi2Options& opts) {
   result.failedFraction = failedCount / n;
 
   // Expected counts from the integrated pdf.
-  const double dc = 2.0 / rows, dp = TwoPi / cols;
+  const double dp = TwoPi / cols;
+  const std::function<double(const Vec3&)> pdf = layout.inCellFrame(sampler.pdf);
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) {
-      const double mass = integrateCell(sampler.pdf, -1.0 + r * dc, -1.0 + (r + 1) * dc, c * dp, (c + 1) * dp, opts);
+      const double mass = integrateCell(pdf, layout.rowEdges[r], layout.rowEdges[r + 1], c * dp, (c + 1) * dp, opts);
       cells[size_t(r) * cols + c].expected = n * mass;
       result.pdfIntegral += mass;
     }

@@ -48,7 +48,25 @@ struct Chi2Options {
   // then refined adaptively to relative/absolute tolerance.
   int initialSplits = 8;
   double integrationTolerance = 1e-7;
+  // Cell layout. By default the pole of the (cos theta, phi) cells is +z, the BSDF's normal, and
+  // the rows are uniform in cos theta. A narrow lobe then falls into a few cells, where a
+  // sampler of the wrong width need not show (chi2_power_test.cpp: a Beckmann lobe of alpha 0.05
+  // sampled with alpha 0.055 passes). For such lobes, put the pole on the lobe's axis
+  // (cellAxis, unit length, in the same frame as the directions) and give the row edges with
+  // cellCosEdge: an increasing map of [0, 1] onto [-1, 1] (cellCosEdge(0) = -1, (1) = 1); row r
+  // spans the cosines to the axis from cellCosEdge(r / rows) to cellCosEdge((r + 1) / rows).
+  // The expected counts are integrals of pdf() over whatever cells these define, so the layout
+  // changes only the power of the test, never its validity. lobeAlignedCells() sets both.
+  lp::Vec3 cellAxis{0.f, 0.f, 1.f};
+  std::function<double(double)> cellCosEdge;
 };
+
+// Options with cells aligned to a lobe about `axis` of angular scale `width` (for a microfacet
+// lobe: its roughness alpha). The rows are uniform in x = tau / (width^2 + tau), tau = tan^2 of
+// half the angle to the axis: for a GGX lobe about the normal seen from the normal (wo = 2 (wi.h)
+// h - wi with wi = axis = +z, so tau = tan^2 theta_h) x is exactly the CDF of the sampled
+// normals (Walter et al. 2007, eq. 35), so every row expects the same count.
+Chi2Options lobeAlignedCells(Chi2Options opts, const lp::Vec3& axis, double width);
 
 struct Chi2Result {
   bool passed = false;

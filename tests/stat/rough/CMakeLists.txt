@@ -7,3 +7,7 @@ lp_add_test(stat_bsdf_rough LABELS stat TIMEOUT 600 SOURCES
   rough_sampling_test.cpp
   rough_energy_test.cpp
   rough_transmittance_test.cpp)
+# The chi-square test's power on narrow lobes with lobe-aligned cells.
+lp_add_test(stat_chi2_power LABELS stat TIMEOUT 120 SOURCES
+  ${ROUGH_STAT_COMMON}
+  chi2_power_test.cpp)
