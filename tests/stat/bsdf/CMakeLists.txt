@@ -10,3 +10,7 @@ lp_add_test(stat_bsdf_smooth LABELS stat TIMEOUT 300 SOURCES
   plastic_roughdiffuse_test.cpp
   mask_bumpmap_test.cpp
   energy_conservation_test.cpp)
+# The adjoint BSDF with shading normals, for every plugin, at a hit with a tilted geometric normal.
+lp_add_test(stat_bsdf_shading_normals LABELS stat TIMEOUT 120 SOURCES
+  ${BSDF_STAT_COMMON}
+  shading_normal_adjoint_test.cpp)

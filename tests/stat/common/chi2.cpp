@@ -312,6 +312,17 @@ SurfaceInteraction makeTestInteraction(const Point2& uv) {
   return si;
 }
 
+SurfaceInteraction makeTiltedInteraction(float tiltDegrees, const Point2& uv) {
+  SurfaceInteraction si = makeTestInteraction(uv);
+  si.shading = Frame(glm::normalize(Vec3(0.3f, -0.2f, 0.9f)));
+  const float tilt = tiltDegrees * float(TwoPi / 360.0);
+  const Vec3 towards = std::cos(0.7f) * si.shading.s + std::sin(0.7f) * si.shading.t;
+  si.ng = glm::normalize(std::cos(tilt) * si.shading.n + std::sin(tilt) * towards);
+  si.dpdu = si.shading.s;
+  si.dpdv = si.shading.t;
+  return si;
+}
+
 Vec3 directionFromCos(float cosTheta, float phi) {
   return sphericalDirection(cosTheta, phi);
 }

@@ -100,6 +100,13 @@ WeightCheckResult checkSampleWeights(const lp::BSDF& bsdf, const lp::SurfaceInte
 // A hit with the identity shading frame, ng = (0, 0, 1), at uv (u, v): for testing BSDFs in isolation.
 lp::SurfaceInteraction makeTestInteraction(const lp::Point2& uv = lp::Point2(0.5f));
 
+// A hit whose geometric normal is tilted by `tiltDegrees` against the shading normal (as on an
+// interpolated-normal mesh), in a shading frame that is not the world frame: ns = the unit vector
+// along (0.3, -0.2, 0.9), ng = cos(tilt) ns + sin(tilt) (cos 0.7 s + sin 0.7 t), dpdu = s and
+// dpdv = t of the shading frame. Local directions are still in the shading frame (ns = +z), so
+// only the importance-mode shading-normal correction (and bumpmap's tangents) see the tilt.
+lp::SurfaceInteraction makeTiltedInteraction(float tiltDegrees = 25.f, const lp::Point2& uv = lp::Point2(0.5f));
+
 // Uniform direction with the given cos(theta) and phi.
 lp::Vec3 directionFromCos(float cosTheta, float phi = 0.3f);
 
