@@ -91,9 +91,15 @@ float MicrofacetDistribution::D(const Vec3& m) const {
     case MicrofacetType::GGX:  // [W07 eq. 33 for GGX], anisotropic [H14 eq. 85], times cos^4 / cos^4
       result = 1.f / (Pi * alphaU_ * alphaV_ * sqr(stretched + cos2));
       break;
-    case MicrofacetType::Phong:  // [W07 eq. 30] with the exponent of [AS00]
-      result = std::sqrt((exponentU_ + 2.f) * (exponentV_ + 2.f)) * Inv2Pi * std::pow(m.z, phongExponent(m));
+    case MicrofacetType::Phong: {  // [W07 eq. 30] with the exponent of [AS00]
+      // cos^e as exp(e ln cos) with ln cos = ln(1 - sin^2) / 2 taken from the tangential
+      // components: near the pole pow(m.z, e) would multiply the few-ulp relative error of the
+      // float m.z by e (798 at alpha 0.05), while sin^2 keeps its relative accuracy there.
+      const float sin2 = m.x * m.x + m.y * m.y;
+      const float lnCos = sin2 < 0.5f ? 0.5f * std::log1p(-sin2) : std::log(m.z);
+      result = std::sqrt((exponentU_ + 2.f) * (exponentV_ + 2.f)) * Inv2Pi * std::exp(phongExponent(m) * lnCos);
       break;
+    }
   }
   return std::isfinite(result) ? result : 0.f;
 }

@@ -11,10 +11,13 @@
 // Tolerance 1e-4 relative: the plugins evaluate in float. The float half vector carries ~1e-7
 // of error in its tangential components, which D amplifies by the exponent's slope (2 tan^2 /
 // alpha^2 below 15 for the values compared), a few 1e-6; everything else is a few ulps. The
-// largest error measured is 9.9e-5, for Phong of alpha 0.05 (exponent 798: D = cos^e turns the
-// few-ulp error of the float cosine near 1 into e times that); pairs nearer the critical angle
-// are left out (see nearCriticalAngle). Values below 1e-3 of the lobe's peak are compared absolutely to 1e-4 of
+// largest error measured is 3.4e-5 (roughdielectric, eta 2.4, from inside near the critical
+// angle) and 2e-6 elsewhere; pairs even nearer the critical angle are left out (see
+// nearCriticalAngle). Values below 1e-3 of the lobe's peak are compared absolutely to 1e-4 of
 // the peak (float exp underflows far out on narrow Beckmann lobes; those values are invisible).
+// Phong of small roughness once missed this by far (6.1e-4 at alpha 0.02): its D took pow(m.z,
+// e), which multiplies the few-ulp error of the float m.z near 1 by e = 2 / alpha^2 - 2; it now
+// takes the exponent from the tangential components (microfacet.cpp).
 //
 // Broken variant this rejects: roughconductor's Fresnel term taken at cos(theta_h) = h.z instead
 // of wi.h (the angle of the half vector to the normal instead of the angle of incidence on the
@@ -56,7 +59,7 @@ struct Config {
 std::vector<Config> configs(bool anisotropic) {
   std::vector<Config> c;
   for (const std::string& d : distributions())
-    for (const Roughness& r : {Roughness{0.05f, 0.05f}, Roughness{0.2f, 0.2f}, Roughness{0.6f, 0.6f}, Roughness{1.f, 1.f},
+    for (const Roughness& r : {Roughness{0.02f, 0.02f}, Roughness{0.05f, 0.05f}, Roughness{0.2f, 0.2f}, Roughness{0.6f, 0.6f}, Roughness{1.f, 1.f},
                                Roughness{0.1f, 0.4f}}) {
       if (r.anisotropic() && (!anisotropic || d == "phong")) continue;  // the reference's Phong is isotropic
       c.push_back({d, r});
