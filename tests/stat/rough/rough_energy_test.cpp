@@ -23,9 +23,10 @@ Albedo albedoOf(const BSDF& bsdf, float cosThetaI, TransportMode mode, int n = 4
 // Phong borrows Beckmann's Smith masking (Walter et al. 2007, sec. 5.2, as Mitsuba 0.6 does). The
 // match is good for large exponents but not for small ones (alpha = 0.5 gives exponent 6, alpha
 // >= 1 exponent 0, i.e. cosine-distributed normals): the visible-normal density then integrates
-// to more than 1 and the model creates energy (measured: roughdielectric R+T = 1.007 at alpha 0.5,
-// cos 0.15; rough transmittance 1.078 at alpha 1, cos 0.5). A limit of the model, checked
-// separately below (PhongExcessIsBounded), not a bug of the code.
+// to more than 1 and the model creates energy. By quadrature of the model (PhongExcess in
+// rough_albedo_quadrature_test.cpp): roughdielectric R+T = 1.0098 at alpha 0.5, cos 0.15, and
+// 1.1128 at alpha 1, cos 0.5 (measured: rough transmittance 1.078 at alpha 1, cos 0.5). A limit
+// of the model, checked separately below (PhongExcessIsBounded), not a bug of the code.
 bool energyConserving(const std::string& distribution, const Roughness& r) {
   return !(distribution == "phong" && r.alphaU >= 0.5f);
 }
@@ -92,6 +93,9 @@ TEST(RoughEnergy, PlasticAlbedoAtMostOne) {
     }
 }
 
+// The bounds were first measured. Derived by quadrature since (rough_albedo_quadrature_test.cpp):
+// the largest R+T is 1.0098 at alpha 0.5, within 1.02, and 1.1128 at alpha 1 (cos 0.5), above
+// 1.1: there this check holds only within its 4-sigma margin (the estimate is 1.105 +- 0.009).
 TEST(RoughEnergy, PhongExcessIsBounded) {
   for (float alpha : {0.5f, 1.f}) {
     const auto bsdf = makeBSDF("roughdielectric", roughProps("phong", {alpha, alpha}));
