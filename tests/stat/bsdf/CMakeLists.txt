@@ -14,3 +14,7 @@ lp_add_test(stat_bsdf_smooth LABELS stat TIMEOUT 300 SOURCES
 lp_add_test(stat_bsdf_shading_normals LABELS stat TIMEOUT 120 SOURCES
   ${BSDF_STAT_COMMON}
   shading_normal_adjoint_test.cpp)
+# roughdiffuse against Oren and Nayar's formulas, and its albedo bound derived.
+lp_add_test(stat_bsdf_oren_nayar LABELS stat TIMEOUT 120 SOURCES
+  ${BSDF_STAT_COMMON}
+  oren_nayar_albedo_test.cpp)

@@ -133,8 +133,12 @@ TEST(RoughDiffuse, EnergyAtMostOne) {
       for (float c : kCosines) {
         const AlbedoEstimate e = uniformAlbedo(*b, c, TransportMode::Radiance, 200000);
         // The published Oren-Nayar model is not exactly energy conserving: at grazing incidence
-        // (cos 0.1) with rho = 1 it reflects up to about 2.5% more than it receives (measured
-        // 1.022 full, 1.014 fast at alpha 0.2). We keep the model as published and pin that bound.
+        // (cos 0.1) with rho = 1 it reflects up to about 2% more than it receives. Derived in
+        // oren_nayar_albedo_test.cpp: the qualitative (fast) model's albedo in closed form, at
+        // most 1.0152 for any roughness and angle (1.0095 here at alpha 0.2, cos 0.1); the full
+        // model by quadrature, 1.0175 (alpha 0.2) and 1.0207 (alpha 0.5) at cos 0.1. The full
+        // model also exceeds 1 slightly away from grazing (1.0017 at alpha 0.2, cos 0.5), which
+        // the bound of 1 below passes only within its 4-sigma margin.
         const float bound = c < 0.2f ? 1.03f : 1.f;
         EXPECT_LE(e.mean.x, bound + 4.f * e.stdError.x) << b->toString() << " cos " << c;
         EXPECT_GT(e.mean.x, 0.5f) << b->toString() << " cos " << c;
