@@ -1,6 +1,10 @@
 // Rendering helpers for tests: load a scene file with -D style defines the way the command line
 // does (-i, default integrator) and render it in process with a given integrator, spp, seed and
 // thread count. Tests that include this link lightpath-app-lib and lightpath-metrics.
+//
+// Every render of a test goes through renderExpectingValidSamples(), which fails the test when a
+// sample was invalid: the film drops NaN, Inf and negative values, so the image never shows them
+// and only the render's counter does.
 #pragma once
 #include "app/overrides.h"
 #include "common/paths.h"
@@ -8,6 +12,7 @@
 #include "core/render/renderer.h"
 #include "core/scene/builder.h"
 #include "metrics/compare.h"
+#include <gtest/gtest.h>
 #include <memory>
 #include <string>
 #include <tbb/global_control.h>
@@ -23,6 +28,19 @@ struct RenderRequest {
   int threads = 2;
 };
 
+// lp::render, and a (non-fatal) test failure naming `what` if any sample was NaN, Inf or negative.
+// The one test that wants invalid samples (an emitter radiance that overflows to Inf,
+// tests/unit/render/invalid_samples_test.cpp) calls lp::render itself.
+inline lp::RenderResult renderExpectingValidSamples(lp::Scene& scene, const lp::RenderOptions& options,
+                                                    const std::string& what) {
+  lp::RenderResult result = lp::render(scene, options);
+  EXPECT_EQ(result.counters.invalidSamples, 0u)
+      << what << ": " << result.counters.invalidSamples << " of "
+      << result.counters.samples + result.counters.splats + result.counters.invalidSamples
+      << " values were NaN, Inf or negative (dropped before the film)";
+  return result;
+}
+
 inline lp::RenderResult renderScene(const RenderRequest& r) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, size_t(r.threads));
   lp::XmlNodePtr root = lp::parseSceneFile(r.scene, r.defines);
@@ -33,7 +51,7 @@ inline lp::RenderResult renderScene(const RenderRequest& r) {
   scene->sensor().sampler().setSampleCount(int(r.spp));
   lp::RenderOptions ro;
   ro.progress = false;
-  return lp::render(*scene, ro);
+  return renderExpectingValidSamples(*scene, ro, r.scene + " with " + (r.integrator.empty() ? "its integrator" : r.integrator));
 }
 
 inline lp::Image renderImage(const RenderRequest& r) { return renderScene(r).image; }

@@ -1,5 +1,6 @@
 #include "render_helpers.h"
 #include "core/error.h"
+#include "common/render.h"
 #include "core/render/renderer.h"
 #include "core/scene/builder.h"
 #include <fstream>
@@ -37,7 +38,7 @@ lp::Image render(lp::Scene& scene, uint32_t spp, uint64_t seed) {
   scene.sensor().sampler().setSampleCount(int(spp));
   lp::RenderOptions options;
   options.progress = false;
-  return lp::render(scene, options).image;
+  return lptest::renderExpectingValidSamples(scene, options, scene.integrator().toString()).image;
 }
 
 }  // namespace bdpttest

@@ -15,7 +15,8 @@ namespace bdpttest {
 std::shared_ptr<lp::Scene> loadScene(const std::string& path, const lp::Defines& defines,
                                      const std::string& integratorXml, std::string& why);
 
-// Renders `spp` passes with `seed`; the scene's own sampler count is ignored.
+// Renders `spp` passes with `seed`; the scene's own sampler count is ignored. A sample that was
+// NaN, Inf or negative fails the test (lptest::renderExpectingValidSamples).
 lp::Image render(lp::Scene& scene, uint32_t spp, uint64_t seed);
 
 }  // namespace bdpttest

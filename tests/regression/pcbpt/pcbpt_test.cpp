@@ -1,9 +1,11 @@
-// pcbpt as a whole. Every render here also asserts that no sample was invalid (NaN, Inf or
-// negative values are dropped by the film, so only the counter shows them).
+// pcbpt as a whole. Every render here also asserts that no sample was invalid
+// (lptest::renderExpectingValidSamples: the film drops NaN, Inf and negative values, so only the
+// counter shows them).
 #include "common/paths.h"
 #include "common/pixel_stats.h"
 #include "core/error.h"
 #include "metrics/compare.h"
+#include "common/render.h"
 #include "core/render/renderer.h"
 #include "render_helpers.h"
 #include <gtest/gtest.h>
@@ -35,8 +37,7 @@ Rendered renderFile(const std::string& integrator, const std::string& path, Defi
   scene->sensor().sampler().setSampleCount(int(spp));
   RenderOptions ro;
   ro.progress = false;
-  RenderResult r = render(*scene, ro);
-  EXPECT_EQ(r.counters.invalidSamples, 0u) << path << " " << params;
+  RenderResult r = lptest::renderExpectingValidSamples(*scene, ro, path + " " + integrator + " " + params);
   return {r.image, r.counters.invalidSamples};
 }
 

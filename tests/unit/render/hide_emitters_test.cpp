@@ -1,6 +1,7 @@
 // The path tracer's hideEmitters: a light seen directly renders black, but its light still
 // reaches the walls. Hiding changes no random numbers, so with the same seed every pixel that
 // cannot see the light must be exactly the same as without hiding.
+#include "common/render.h"
 #include "core/render/renderer.h"
 #include "test_scenes.h"
 #include <gtest/gtest.h>
@@ -30,7 +31,7 @@ lp::RenderResult renderRoom(bool hide) {
   scene->sensor().sampler().setSeed(5);
   lp::RenderOptions ro;
   ro.progress = false;
-  return lp::render(*scene, ro);
+  return lptest::renderExpectingValidSamples(*scene, ro, hide ? "the lit room, emitters hidden" : "the lit room");
 }
 
 TEST(HideEmitters, DirectlySeenLightIsBlackButStillLightsTheRoom) {

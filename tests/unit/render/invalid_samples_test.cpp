@@ -1,10 +1,12 @@
 // Invalid radiance (NaN, Inf, negative) never reaches the film: the SampleSink drops and counts
 // it, and a render whose emitter radiance overflows to Inf reports it and writes finite pixels.
+#include "common/render.h"
 #include "core/integrator/integrator.h"
 #include "core/plugin/plugin.h"
 #include "core/render/renderer.h"
 #include "test_scenes.h"
 #include <cmath>
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 #include <limits>
 #include <tbb/global_control.h>
@@ -85,12 +87,29 @@ TEST(SampleSink, OverflowingEmitterRadianceIsReportedAndThePixelsStayFinite) {
   scene->sensor().sampler().setSampleCount(2);
   lp::RenderOptions ro;
   ro.progress = false;
+  // lp::render itself, not lptest::renderExpectingValidSamples: this render must have invalid samples.
   const lp::RenderResult r = lp::render(*scene, ro);
   std::printf("  invalid samples %llu of %llu\n", (unsigned long long)r.counters.invalidSamples,
               (unsigned long long)(r.counters.invalidSamples + r.counters.samples));
   EXPECT_GT(r.counters.invalidSamples, 0u);
   EXPECT_EQ(r.counters.invalidSamples + r.counters.samples, 16u * 16u * 2u);
   for (float v : r.image.pixels) ASSERT_TRUE(std::isfinite(v) && v >= 0.f) << v;
+}
+
+// The render helper of every other render test (tests/common/render.h) fails the test on the
+// same render: invalid samples cannot pass unnoticed.
+TEST(SampleSink, TheTestsRenderHelperFailsARenderWithInvalidSamples) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
+  auto scene = lptest::buildFromXml(lptest::litRoomXml(), {{"radiance", "1e39"}, {"width", "8"}, {"height", "8"}});
+  scene->sensor().sampler().setSampleCount(1);
+  lp::RenderOptions ro;
+  ro.progress = false;
+  EXPECT_NONFATAL_FAILURE(lptest::renderExpectingValidSamples(*scene, ro, "the overflowing room"),
+                          "the overflowing room: ");
+  // And a valid render passes it.
+  auto valid = lptest::buildFromXml(lptest::litRoomXml(), {{"width", "8"}, {"height", "8"}});
+  valid->sensor().sampler().setSampleCount(1);
+  EXPECT_EQ(lptest::renderExpectingValidSamples(*valid, ro, "the lit room").counters.invalidSamples, 0u);
 }
 
 }  // namespace

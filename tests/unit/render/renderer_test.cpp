@@ -1,5 +1,6 @@
 // The render loop: a time limit stops after whole passes, and the image equals a render of
 // exactly that many passes with the same seed (pixel samples are keyed by pixel, pass and seed).
+#include "common/render.h"
 #include "core/render/renderer.h"
 #include "test_scenes.h"
 #include <gtest/gtest.h>
@@ -13,7 +14,7 @@ lp::RenderResult renderLitRoom(const lp::RenderOptions& ro, uint64_t seed, uint3
                                int* sampleCountAfter = nullptr) {
   auto scene = lptest::buildFromXml(lptest::litRoomXml(), {{"width", "24"}, {"height", "16"}, {"spp", std::to_string(spp)}});
   scene->sensor().sampler().setSeed(seed);
-  lp::RenderResult r = lp::render(*scene, ro);
+  lp::RenderResult r = lptest::renderExpectingValidSamples(*scene, ro, "the lit room");
   if (sampleCountAfter) *sampleCountAfter = scene->sensor().sampler().sampleCount();
   return r;
 }
