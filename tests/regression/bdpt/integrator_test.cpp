@@ -8,6 +8,8 @@
 #include "common/scratch.h"
 #include "render_helpers.h"
 #include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -134,6 +136,71 @@ TEST(BdptIntegrator, StrategyImagesAddUpToTheImage) {
         }
     }
   }
+}
+
+// Each unweighted strategy image alone estimates the light of the paths it samples, which in the
+// furnace (every wall emits Le and reflects diffusely with albedo a) are the paths of exactly
+// k = s + t - 1 segments: Le a^(k - 1) at every pixel. The image as a whole hardly sees an error
+// confined to long paths: at albedo 0.5 the paths of 6 or more segments carry a^5 = 3% of it, so
+// a 2% error there moves it by 0.06%. Here every strategy of every length up to 8 is checked on
+// its own. Every recorded strategy can make paths in the furnace (the pinhole camera cannot be
+// hit, so t = 0 is not recorded; s = 0, t = 1 does not exist).
+//
+// The furnace is the sphere (scenes/furnace, shape = sphere): there cos cos / dist^2 between two
+// wall points is constant, so direct light and connections have no geometric-term noise, and the
+// strategies with s >= 2 and t >= 2 (and s = 1, and s = 0 below rrDepth) are exact in every
+// sample. What remains is light tracing (t = 1: where on the film the splats land) and Russian
+// roulette, which keeps a sensor subpath beyond rrDepth with probability about a^depth: at albedo
+// 0.5 that makes the paths of 8 segments about 100 times noisier, so albedo 0.5 runs with
+// rrDepth = 8 (no roulette on these lengths) and albedo 0.9 with the default rrDepth 5.
+// Tolerance: five standard errors of the image mean (from the spread of the independent pixels)
+// plus 1e-6 of the value for float rounding; five standard errors must stay within 2% of the
+// value (so a 2% error in an exact strategy always fails, and in a noisy one at five standard
+// errors or more). The camera's field of view is 90 degrees (the furnace's default 70 sees fewer light-subpath
+// vertices, so light tracing is noisier for the same work).
+// Measured: largest standard error 0.375% of the value at albedo 0.5 (s1-t1, light tracing),
+// 0.349% at albedo 0.9 (s8-t1); all 44 strategies of each within five of them.
+// Broken variant tried: StrategyRecorder::record (src/core/bidir/strategies.cpp) multiplying every
+// sample of a path of 6 or more segments by 1.02. Both tests failed in all 24 strategies of
+// lengths 6 to 8 (ratios 1.0200 exactly where the strategy is exact, 1.0175 to 1.0226 for
+// light tracing and roulette), while the cube furnace at albedo 0.5 passed: the furnace table's
+// bdpt HalfAlbedo read 2.00205 +- 0.0009 for 2, and FurnaceGivesItsExactValueWithEveryOption
+// passed (the table's HighAlbedo, 0.8, did see it: 2.5155 +- 0.0017 for 2.5).
+static void expectEveryUnweightedStrategyExact(double albedo, int rrDepth, uint32_t spp) {
+  constexpr int MaxLength = 8;
+  auto scene = load(furnace(),
+                    {{"integrator", "bdpt"}, {"shape", "sphere"}, {"albedo", std::to_string(albedo)}, {"Le", "1"},
+                     {"maxDepth", std::to_string(MaxLength)}, {"fov", "90"}},
+                    R"(<boolean name="strategies" value="true"/><integer name="strategyMaxDepth" value=")" +
+                        std::to_string(MaxLength) + R"("/><integer name="rrDepth" value=")" + std::to_string(rrDepth) +
+                        R"("/>)");
+  ASSERT_TRUE(scene);
+  bdpttest::render(*scene, spp, 31);
+  int checked = 0;
+  double worstError = 0;  // the largest standard error, relative to the value
+  for (const auto& [name, img] : scene->integrator().extraImages(spp)) {
+    int s = 0, t = 0;
+    if (name.find("-unweighted") == std::string::npos || std::sscanf(name.c_str(), "s%d-t%d", &s, &t) != 2) continue;
+    ++checked;
+    const double expected = std::pow(albedo, s + t - 2);
+    const auto [mean, err] = lptest::pixelMeanAndError(img, 1);
+    std::printf("  %-17s %.6f +- %.6f (expected %.6f, ratio %.4f)\n", name.c_str(), mean, err, expected,
+                mean / expected);
+    worstError = std::max(worstError, err / expected);
+    EXPECT_NEAR(mean, expected, 5.0 * err + 1e-6 * expected) << name;
+    EXPECT_LE(5.0 * err, 0.02 * expected) << name << ": the tolerance must stay within 2%";
+  }
+  EXPECT_EQ(checked, (MaxLength + 1) * (MaxLength + 2) / 2 - 1) << "lengths 1 .. 8 have 2, 3, ..., 9 strategies";
+  std::printf("albedo %.1f, rrDepth %d: %d strategies, largest standard error %.3f%% of the value\n", albedo, rrDepth,
+              checked, 100 * worstError);
+}
+
+TEST(BdptIntegrator, EachUnweightedStrategyGivesTheFurnaceLightOfItsPathLength) {
+  expectEveryUnweightedStrategyExact(0.5, 8, 256);
+}
+
+TEST(BdptIntegrator, EachUnweightedStrategyGivesTheFurnaceLightOfItsPathLengthAtHighAlbedoWithRoulette) {
+  expectEveryUnweightedStrategyExact(0.9, 5, 512);
 }
 
 TEST(BdptIntegrator, InnerModeKeepsExactlyTheInnerStrategies) {
