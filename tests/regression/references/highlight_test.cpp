@@ -92,6 +92,9 @@ PixelEstimate monteCarlo(const lp::Scene& scene, const lp::Vec2i& pixel, long co
     sumSq += v * v;
     if (v.x > 1000) ++e.lampHits;
   }
+  // One pixel through the integrator itself, not lp::render: the check of
+  // lptest::renderExpectingValidSamples, on this sink's counters.
+  EXPECT_EQ(counters.invalidSamples, 0u) << "pixel " << pixel.x << "," << pixel.y << ": NaN, Inf or negative samples";
   e.mean = sum / double(count);
   const glm::dvec3 variance = (sumSq / double(count) - e.mean * e.mean) * (double(count) / (count - 1));
   e.standardError = glm::sqrt(variance / double(count));
