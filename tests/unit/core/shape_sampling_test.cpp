@@ -1,7 +1,15 @@
 // Shape sampling: areas, points on the surface, and densities. The solid-angle density of
 // sampleDirect must integrate to one over the directions that see the shape; checked by
-// Monte Carlo over uniform directions (standard error bound), and sampleDirect's pdf must equal
-// pdfDirect at the sampled point.
+// Monte Carlo over uniform directions (standard error bound), meshes included (their hits come
+// from Embree), and sampleDirect's pdf must equal pdfDirect at the sampled point. That the
+// sampled points follow the density is the chi-square tests' job (tests/stat/shape).
+//
+// Broken variant rejected: Shape::sampleDirect and Shape::pdfDirect both without the division
+// by the cosine at the light (so they still agree with each other). The integrals came out as
+// rectangle 0.494, cube 0.479 and 0.499, disk 0.814 and 0.557 (4 standard errors 0.02 to
+// 0.06), where 1 was expected; the mesh branch used to be identically 1 and let the rectangle
+// and the cube pass.
+#include "common/shape_hits.h"
 #include "core/math/rng.h"
 #include "core/math/warp.h"
 #include "core/plugin/plugin.h"
@@ -46,26 +54,26 @@ TEST(ShapeSampling, SampledPointsLieOnTheSurfaceWithUniformAreaDensity) {
   lp::PCG32 rng(1, 2);
   for (const Case& c : cases()) {
     auto s = makeShape(c.type, c.toWorld, c.radius);
+    const lptest::ShapeUnderTest hits(s);
     for (int i = 0; i < 200; ++i) {
       lp::PositionSample ps;
       s->samplePosition({rng.nextFloat(), rng.nextFloat()}, ps);
       EXPECT_NEAR(ps.pdf, 1.0 / c.area, 1e-4 / c.area) << c.type;
       EXPECT_NEAR(glm::length(ps.n), 1.f, 1e-5f);
       // A ray towards the point from just outside along the normal hits it.
-      lp::Ray ray{ps.p + 1e-2f * ps.n, -ps.n, 0.f, 1.f};
-      float t;
-      lp::Point2 uv;
-      if (s->geometry() == lp::Shape::Geometry::Analytic) {
-        ASSERT_TRUE(s->intersect(ray, t, uv)) << c.type;
-        EXPECT_NEAR(t, 1e-2f, 1e-4f) << c.type;
-      }
+      lp::SurfaceInteraction si;
+      ASSERT_TRUE(hits.hit(lp::Ray{ps.p + 1e-2f * ps.n, -ps.n, 0.f, 1.f}, si)) << c.type;
+      EXPECT_NEAR(si.t, 1e-2f, 1e-4f) << c.type;
     }
   }
 }
 
 TEST(ShapeSampling, DirectDensityIntegratesToOneAndMatchesPdfDirect) {
   lp::PCG32 rng(7, 3);
-  const lp::Point3 refs[] = {{0.1f, 0.2f, 2.0f}, {1.5f, -0.5f, 0.8f}};
+  // Off every face's plane: from a point in the plane of a face (the cube's y = -0.5 with the
+  // reference that used to be here, (1.5, -0.5, 0.8)) that face is seen edge on, sampleDirect
+  // fails for its share of the area and the density integrates to 5/6, not 1.
+  const lp::Point3 refs[] = {{0.1f, 0.2f, 2.0f}, {1.5f, -0.6f, 0.8f}};
   for (const Case& c : cases()) {
     auto s = makeShape(c.type, c.toWorld, c.radius);
     for (const lp::Point3& ref : refs) {
@@ -76,30 +84,15 @@ TEST(ShapeSampling, DirectDensityIntegratesToOneAndMatchesPdfDirect) {
         if (!s->sampleDirect(ref, {rng.nextFloat(), rng.nextFloat()}, ps, pdf)) continue;
         EXPECT_NEAR(s->pdfDirect(ref, ps.p, ps.n), pdf, 1e-3f * pdf) << c.type;
       }
-      // Integral over directions: E[pdfDirect(first hit) / uniform pdf], uniform directions.
-      // For triangle meshes, use the area density converted at the hit found by sampling
-      // directions through random surface points instead: skip the hit search by using
-      // the analytic shapes only, and for meshes sum over sampled points (importance form).
+      // Integral over directions: E[density of the direction / uniform pdf], uniform
+      // directions; the density is read from the shape's ray hits (Embree for meshes).
+      const lptest::ShapeUnderTest hits(s);
+      const bool nearestOnly = c.type == "sphere";  // both references are outside it
       const int n = 200000;
       double sum = 0, sum2 = 0;
       for (int i = 0; i < n; ++i) {
         const lp::Vec3 d = lp::warp::squareToUniformSphere({rng.nextFloat(), rng.nextFloat()});
-        double v = 0.0;
-        if (s->geometry() == lp::Shape::Geometry::Analytic) {
-          float t;
-          lp::Point2 uv;
-          lp::Ray ray{ref, d, 0.f, lp::Infinity};
-          if (s->intersect(ray, t, uv)) {
-            lp::SurfaceInteraction si;
-            s->fillInteraction(ray, t, 0, uv, si);
-            v = s->pdfDirect(ref, si.p, si.ng) / lp::warp::squareToUniformSpherePdf();
-          }
-        } else {
-          // Meshes sample by area: integrate the area density instead, E[1/pdf] = area.
-          lp::PositionSample ps;
-          s->samplePosition({rng.nextFloat(), rng.nextFloat()}, ps);
-          v = 1.0 / (ps.pdf * c.area);
-        }
+        const double v = hits.directDensity(ref, d, nearestOnly) / lp::warp::squareToUniformSpherePdf();
         sum += v;
         sum2 += v * v;
       }
