@@ -105,15 +105,15 @@ int traceEmitterPath(const Scene& scene, Sampler& sampler, const WalkLimits& lim
   y0 = PathVertex{};
   y0.kind = VertexKind::Emitter;
   y0.emitter = e;
-  y0.si.p = rs.ray.o;
-  y0.si.shape = e->shape();
-  if (e->isInfinite()) {
-    y0.toSky = -rs.ray.d;
-    y0.si.ng = Normal3(0.f);
+  if (e->isOnSurface()) {
+    y0.si = rs.si;  // uv and frame of the sampled point: connections evaluate Le there
   } else {
-    y0.si.ng = rs.n;
-    if (rs.n != Normal3(0.f)) y0.si.shading = Frame(rs.n);
+    y0.si.shape = e->shape();
+    y0.si.ng = e->isInfinite() ? Normal3(0.f) : rs.n;
+    if (y0.si.ng != Normal3(0.f)) y0.si.shading = Frame(rs.n);
   }
+  y0.si.p = rs.ray.o;
+  if (e->isInfinite()) y0.toSky = -rs.ray.d;
   y0.beta = Spectrum(1.f / (pmf * rs.pdfPos));
   y0.pdfFwd = double(pmf) * rs.pdfPos;  // refined below once the next vertex is known
   y0.pdfRev = 0.0;

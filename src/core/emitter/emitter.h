@@ -32,6 +32,9 @@ struct EmitterDirectSample {
 struct EmitterRaySample {
   Ray ray;
   Normal3 n{0.f};      // normal at the ray origin (zero where there is none)
+  // Surface emitters: the interaction a ray hitting the origin gets (uv, frame), so that a light
+  // path's first vertex evaluates the emitter (a texture) where the sample really is.
+  SurfaceInteraction si;
   float pdfPos = 0.f;  // per unit area (1 for delta positions)
   float pdfDir = 0.f;  // per solid angle (1 for delta directions)
 };

@@ -33,7 +33,7 @@ class AreaEmitter final : public Emitter {
     ds.pdf = pdf;
     ds.delta = false;
     if (glm::dot(ps.n, ds.d) >= 0.f) return Spectrum(0.f);  // seen from behind
-    return radianceAt(ps.p, ps.n, ps.uv) / pdf;
+    return radianceAt(ps) / pdf;
   }
 
   float pdfDirect(const Point3& ref, const EmitterDirectSample& ds) const override {
@@ -49,6 +49,7 @@ class AreaEmitter final : public Emitter {
   Spectrum sampleRay(const Point2& uPos, const Point2& uDir, EmitterRaySample& rs) const override {
     PositionSample ps;
     shape_->samplePosition(uPos, ps);
+    shape_->interactionAt(ps, rs.si);
     const Vec3 local = warp::squareToCosineHemisphere(uDir);
     rs.ray = Ray{ps.p, Frame(ps.n).toWorld(local), 0.f, Infinity};
     rs.n = ps.n;
@@ -56,7 +57,7 @@ class AreaEmitter final : public Emitter {
     rs.pdfDir = warp::squareToCosineHemispherePdf(local);
     if (!(rs.pdfDir > 0.f)) return Spectrum(0.f);
     // Le * cos / (pdfPos * cos / pi)
-    return radianceAt(ps.p, ps.n, ps.uv) * (Pi / ps.pdf);
+    return radiance_->eval(rs.si) * (Pi / ps.pdf);
   }
 
   void pdfRay(const Point3&, const Normal3& n, const Vec3& d, float& pdfPos, float& pdfDir) const override {
@@ -75,14 +76,11 @@ class AreaEmitter final : public Emitter {
   std::string toString() const override { return "area[radiance=" + radiance_->toString() + "]"; }
 
  private:
-  Spectrum radianceAt(const Point3& p, const Normal3& n, const Point2& uv) const {
+  // The radiance a ray hitting the sampled point sees (the same uv and frame as eval() gets).
+  Spectrum radianceAt(const PositionSample& ps) const {
     if (radiance_->isConstant()) return radiance_->mean();
     SurfaceInteraction si;
-    si.p = p;
-    si.ng = n;
-    si.shading = Frame(n);
-    si.uv = uv;
-    si.shape = shape_;
+    shape_->interactionAt(ps, si);
     return radiance_->eval(si);
   }
 

@@ -68,7 +68,8 @@ class DiskShape final : public Shape {
     const Point2 d = warp::squareToUniformDisk(u);
     ps.p = toWorld_.point(Point3(d.x, d.y, 0.f));
     ps.n = normal_;
-    ps.uv = d;
+    ps.prim = 0;
+    ps.b = d;  // the object-space point, as intersect() reports it (fillInteraction() makes uv (r, phi))
     ps.pdf = 1.f / area_;
   }
 

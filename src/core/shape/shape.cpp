@@ -42,6 +42,11 @@ float Shape::pdfDirect(const Point3& ref, const Point3& p, const Normal3& n) con
   return cosLight > 0.f ? pdfPosition() * dist2 / cosLight : 0.f;
 }
 
+void Shape::interactionAt(const PositionSample& ps, SurfaceInteraction& si) const {
+  // t = 0 on a ray that starts at p: shapes that re-project ray.at(t) (the sphere) get p itself.
+  fillInteraction(Ray{ps.p, -ps.n, 0.f, Infinity}, 0.f, ps.prim, ps.b, si);
+}
+
 MeshShape::MeshShape(const Properties& props, TriangleMesh m, const std::string& typeName)
     : mesh_(std::move(m)), typeName_(typeName) {
   readCommon(props);
@@ -131,14 +136,16 @@ void MeshShape::fillInteraction(const Ray& ray, float t, uint32_t prim, const Po
 void MeshShape::samplePosition(const Point2& u, PositionSample& ps) const {
   float ux = u.x;
   const size_t tri = triangleAreas_.sampleReuse(ux);
-  const Point2 b = warp::squareToUniformTriangle(Point2(ux, u.y));
+  const Point2 w = warp::squareToUniformTriangle(Point2(ux, u.y));
   const uint32_t i0 = mesh_.indices[3 * tri], i1 = mesh_.indices[3 * tri + 1], i2 = mesh_.indices[3 * tri + 2];
   const Point3 &p0 = mesh_.positions[i0], &p1 = mesh_.positions[i1], &p2 = mesh_.positions[i2];
-  const float b0 = b.x, b1 = b.y, b2 = 1.f - b.x - b.y;
-  ps.p = b0 * p0 + b1 * p1 + b2 * p2;
+  // Embree's convention, which fillInteraction() reads: b = the weights of p1 and p2.
+  ps.prim = uint32_t(tri);
+  ps.b = Point2(w.y, 1.f - w.x - w.y);
+  const float b1 = ps.b.x, b2 = ps.b.y, b0 = 1.f - b1 - b2;
+  ps.p = b0 * p0 + b1 * p1 + b2 * p2;  // the same expression as fillInteraction()'s
   ps.n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
   if (flipNormals_) ps.n = -ps.n;
-  if (!mesh_.uvs.empty()) ps.uv = b0 * mesh_.uvs[i0] + b1 * mesh_.uvs[i1] + b2 * mesh_.uvs[i2];
   ps.pdf = 1.f / area_;
 }
 

@@ -22,11 +22,16 @@ struct TriangleMesh {
   size_t triangleCount() const { return indices.size() / 3; }
 };
 
+// A sampled surface point. It names its place on the shape the way a ray hit there would (the
+// primitive and intersect()'s or Embree's parameters), so that Shape::interactionAt() gives it
+// exactly the uv, normals and frame that hit gets: a textured emitter then reads the same texel
+// whether its point was sampled or hit.
 struct PositionSample {
   Point3 p{0.f};
-  Normal3 n{0, 0, 1};
-  Point2 uv{0.f};
-  float pdf = 0.f;  // per unit area
+  Normal3 n{0, 0, 1};  // the geometric normal a hit at p reports (si.ng)
+  uint32_t prim = 0;   // triangle index (meshes), 0 for analytic shapes
+  Point2 b{0.f};       // Embree's barycentrics (meshes) or the analytic shape's intersect() uv
+  float pdf = 0.f;     // per unit area
 };
 
 class Shape : public Object {
@@ -54,6 +59,9 @@ class Shape : public Object {
   // area and converts; spheres sample the visible cone instead.
   virtual bool sampleDirect(const Point3& ref, const Point2& u, PositionSample& ps, float& pdfSolidAngle) const;
   virtual float pdfDirect(const Point3& ref, const Point3& p, const Normal3& n) const;
+  // The interaction a ray hitting the sampled point gets (uv, normals, shading frame, tangents):
+  // fillInteraction() at the sample's parameters, as if the ray arrived along -ps.n.
+  void interactionAt(const PositionSample& ps, SurfaceInteraction& si) const;
 
   const BSDF* bsdf() const { return bsdf_.get(); }
   const Emitter* emitter() const { return emitter_.get(); }

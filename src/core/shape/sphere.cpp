@@ -72,7 +72,8 @@ class SphereShape final : public Shape {
     const Vec3 d = warp::squareToUniformSphere(u);
     ps.p = center_ + radius_ * d;
     ps.n = flip_ ? -d : d;
-    ps.uv = Point2(0.f);
+    ps.prim = 0;
+    ps.b = Point2(0.f);  // as intersect(): fillInteraction() derives uv from the point
     ps.pdf = 1.f / area();
   }
 
@@ -92,7 +93,8 @@ class SphereShape final : public Shape {
     const Vec3 local = glm::normalize(ref + t * dir - center_);
     ps.p = center_ + radius_ * local;
     ps.n = flip_ ? -local : local;
-    ps.uv = Point2(0.f);
+    ps.prim = 0;
+    ps.b = Point2(0.f);
     ps.pdf = 1.f / area();
     pdfSolidAngle = warp::squareToUniformConePdf(cosThetaMax);
     return std::isfinite(pdfSolidAngle);
