@@ -30,6 +30,16 @@ SourceLocation Element::attributeLocation(const char* name) const {
   return source_->at(source_->attributeOffset(offset - 1, name));
 }
 
+SourceLocation Element::textLocation(pugi::xml_node text) const {
+  // pugixml reports where the text's value starts, blanks and line breaks included; skip them in
+  // the file itself (the parsed value has CR LF already turned into LF).
+  std::ptrdiff_t offset = text.offset_debug();
+  if (offset < 0) return location();
+  const std::string& file = source_->text();
+  while (std::size_t(offset) < file.size() && std::isspace(static_cast<unsigned char>(file[std::size_t(offset)]))) ++offset;
+  return source_->at(offset);
+}
+
 std::string Element::describe() const {
   std::string s = "<" + tag();
   if (const auto n = node_.attribute("name")) s += " name=\"" + std::string(n.value()) + "\"";
@@ -119,7 +129,7 @@ void Element::requireEmpty() const {
   for (const auto& c : node_.children()) {
     if (c.type() == pugi::node_element) child(c).fail(describe() + " cannot contain <" + c.name() + ">");
     if ((c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) && !trim(c.value()).empty())
-      fail(describe() + " cannot contain text");
+      throw LoadError(textLocation(c), describe() + " cannot contain text");
   }
 }
 
@@ -128,7 +138,8 @@ std::vector<Element> Element::children() const {
   for (const auto& c : node_.children()) {
     if (c.type() == pugi::node_element) out.push_back(child(c));
     else if ((c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) && !trim(c.value()).empty())
-      fail(describe() + " contains text \"" + std::string(trim(c.value())) + "\", which means nothing in a scene file");
+      throw LoadError(textLocation(c),
+                      describe() + " contains text \"" + std::string(trim(c.value())) + "\", which means nothing in a scene file");
   }
   return out;
 }

@@ -22,6 +22,9 @@ class Element {
   // The element's '<'.
   SourceLocation location() const;
   SourceLocation attributeLocation(const char* name) const;
+  // The first character of a text child that is not white space (what an error about stray text
+  // should point at, rather than the element that holds it).
+  SourceLocation textLocation(pugi::xml_node text) const;
   // `<rgb name="albedo">`, for messages.
   std::string describe() const;
 

@@ -67,7 +67,13 @@ TEST(XmlErrors, UnknownAndUnsupportedTags) {
   EXPECT_LOAD_ERROR(parseSnippet("<phase type=\"hg\"/>"), "mem.xml:2:1", "<phase> is not supported");
   EXPECT_LOAD_ERROR(parseSnippet("<subsurface type=\"dipole\"/>"), "mem.xml:2:1", "<subsurface> is not supported");
   EXPECT_LOAD_ERROR(parseSnippet("<scene version=\"0.6.0\"/>"), "mem.xml:2:1", "<scene> cannot be nested");
-  EXPECT_LOAD_ERROR(parseSnippet("hello"), "mem.xml:1:1", "contains text \"hello\"");
+  // Stray text is reported where it stands, not at the element holding it (that used to be
+  // 1:1, 2:1 and 3:3 here). "  <float name="a" value="1"/>  " is 31 characters; the CR LF
+  // puts the 2 on line 4, after three blanks.
+  EXPECT_LOAD_ERROR(parseSnippet("hello"), "mem.xml:2:1", "<scene> contains text \"hello\"");
+  EXPECT_LOAD_ERROR(parseInBsdf("<float name=\"a\" value=\"1\"/>  &amp;"), "mem.xml:3:32", "<bsdf type=\"diffuse\"> contains text \"&\"");
+  EXPECT_LOAD_ERROR(parseInBsdf("<float name=\"a\" value=\"1\">\r\n   2</float>"), "mem.xml:4:4",
+                    "<float name=\"a\"> cannot contain text");
   EXPECT_LOAD_ERROR(parseInBsdf("<float name=\"a\" value=\"1\"><rgb name=\"b\" value=\"1\"/></float>"), "mem.xml:3:29",
                     "<float name=\"a\"> cannot contain <rgb>");
   EXPECT_LOAD_ERROR(parseSnippet("<shape type=\"cube\"><default name=\"a\" value=\"1\"/></shape>"), "mem.xml:2:20",
