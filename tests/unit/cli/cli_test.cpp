@@ -1,6 +1,13 @@
-// The command line against bad input: every case gives one clear message with file:line and a
-// non-zero exit, never a crash (no signal); outputs are written atomically; Ctrl-C still
-// writes the partial image.
+// The command line against bad input: every case gives one clear message with file:line:col
+// and exit code 1, usage errors exit with 2 (as README.md promises), never a crash (no signal);
+// outputs are written atomically; Ctrl-C still writes the partial image. Locations are checked
+// to the column: the expected column is where the offending text stands in the file written.
+//
+// Broken variants rejected: main() returning 2 for a LoadError (these tests used to accept any
+// non-zero code; now 12 tests fail with "Which is: 2"; the two unknown-plugin tests leave
+// through the missing-plugin report, which has its own exit); and stray text reported at the
+// element holding it, as the reader did before: "text.xml:1:1: error: <scene> contains text",
+// where the text stands at 7:26.
 #include "common/paths.h"
 #include "core/image/image.h"
 #include <chrono>
@@ -62,74 +69,111 @@ class CommandLine : public ::testing::Test {
   std::string writeLitScene(const std::string& name) {
     return writeScene(name, "  <shape type=\"sphere\"><emitter type=\"area\"/></shape>  <shape type=\"rectangle\"/>");
   }
-  void expectError(const CliRun& r, const std::string& where, const std::string& phrase) {
+  // Bad input: exit code 1, and the message "<location>: error: ..." containing `phrase`.
+  void expectBadInputAt(const CliRun& r, const std::string& location, const std::string& phrase) {
+    ASSERT_FALSE(location.empty());
+    EXPECT_NE(r.output.find(location + ": error: "), std::string::npos)
+        << "expected \"" << location << ": error: \" in: " << r.output;
+    expectBadInput(r, phrase);
+  }
+  // Bad input without a place in a file (the scene file itself is missing).
+  void expectBadInput(const CliRun& r, const std::string& phrase) {
+    ASSERT_FALSE(phrase.empty()) << "every error must be checked for what it says";
     EXPECT_FALSE(r.crashed) << r.output;
-    EXPECT_NE(r.exitCode, 0) << r.output;
-    EXPECT_NE(r.output.find(where), std::string::npos) << "expected \"" << where << "\" in: " << r.output;
+    EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find(phrase), std::string::npos) << "expected \"" << phrase << "\" in: " << r.output;
+  }
+  void expectUsageError(const CliRun& r, const std::string& phrase) {
+    ASSERT_FALSE(phrase.empty());
+    EXPECT_FALSE(r.crashed) << r.output;
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find(phrase), std::string::npos) << "expected \"" << phrase << "\" in: " << r.output;
+  }
+  // "path:line:col" of the first `needle` on line `line` of the file, moved `shift` characters
+  // on: the place an error about that text must name.
+  static std::string locate(const std::string& path, int line, const std::string& needle, int shift = 0) {
+    std::ifstream f(path);
+    std::string text;
+    for (int i = 0; i < line && std::getline(f, text); ++i) {
+    }
+    const size_t column = text.find(needle);
+    EXPECT_NE(column, std::string::npos) << "\"" << needle << "\" is not on line " << line << " of " << path;
+    return path + ":" + std::to_string(line) + ":" + std::to_string(int(column) + 1 + shift);
   }
   fs::path dir_;
 };
 
 TEST_F(CommandLine, MalformedXml) {
-  const std::string s = writeScene("bad.xml", "  <shape type=\"sphere\">\n  <oops");
-  expectError(lightpath("-q " + s), "bad.xml:", "error");
+  // The parser reports where it cannot go on: at an unquoted value, its first character; at an
+  // unfinished start tag, the '<' of the next tag; at a wrong end tag, that tag's name.
+  const std::string unquoted = writeScene("unquoted.xml", "  <shape type=sphere/>");
+  expectBadInputAt(lightpath("-q " + unquoted), locate(unquoted, 7, "sphere"), "malformed XML: Error parsing element attribute");
+  const std::string unfinished = writeScene("bad.xml", "  <shape type=\"sphere\">\n  <oops");
+  expectBadInputAt(lightpath("-q " + unfinished), locate(unfinished, 9, "</scene>"), "malformed XML: Error parsing start element tag");
+  const std::string mismatched = writeScene("end.xml", "  <shape type=\"sphere\"><float name=\"radius\" value=\"1\"></shape>");
+  expectBadInputAt(lightpath("-q " + mismatched), locate(mismatched, 7, "</shape>", 2), "malformed XML: Start-end tags mismatch");
+}
+
+TEST_F(CommandLine, StrayTextIsReportedWhereItStands) {
+  const std::string s = writeScene("text.xml", "  <shape type=\"sphere\"/> &amp; more");
+  expectBadInputAt(lightpath("-q " + s), locate(s, 7, "&amp;"), "<scene> contains text \"& more\"");
 }
 
 TEST_F(CommandLine, UnknownTag) {
   const std::string s = writeScene("tag.xml", "  <shapes type=\"sphere\"/>");
-  expectError(lightpath("-q " + s), "tag.xml:7", "shapes");
+  expectBadInputAt(lightpath("-q " + s), locate(s, 7, "<shapes"), "unknown tag <shapes> in <scene>");
 }
 
 TEST_F(CommandLine, UnknownPluginListsTheAvailableOnes) {
   const std::string s = writeScene("plugin.xml", "  <shape type=\"sphere\"><bsdf type=\"velvet\"/></shape>");
   const CliRun r = lightpath("-q " + s);
-  expectError(r, "plugin.xml:7", "unknown bsdf plugin \"velvet\"");
+  expectBadInputAt(r, locate(s, 7, "<bsdf"), "unknown bsdf plugin \"velvet\"");
   EXPECT_NE(r.output.find("diffuse"), std::string::npos) << r.output;
 }
 
 TEST_F(CommandLine, UnknownIntegratorNamedOnTheCommandLine) {
   const std::string s = writeScene("i.xml", "  <shape type=\"sphere\"/>");
   const CliRun r = lightpath("-q -i nosuch " + s);
-  expectError(r, "i.xml:2", "unknown integrator plugin \"nosuch\"");
+  expectBadInputAt(r, locate(s, 2, "<integrator"), "unknown integrator plugin \"nosuch\"");
   EXPECT_NE(r.output.find("path"), std::string::npos);
 }
 
 TEST_F(CommandLine, WrongValueType) {
   const std::string s = writeScene("value.xml", "  <shape type=\"sphere\"><float name=\"radius\" value=\"big\"/></shape>");
-  expectError(lightpath("-q " + s), "value.xml:7", "big");
+  expectBadInputAt(lightpath("-q " + s), locate(s, 7, "value=\"big\""), "attribute value=\"big\" of <float name=\"radius\"> is not a number");
 }
 
 TEST_F(CommandLine, ParameterOfTheWrongKind) {
   const std::string s = writeScene("kind.xml", "  <shape type=\"sphere\"><string name=\"radius\" value=\"2\"/></shape>");
-  expectError(lightpath("-q " + s), "kind.xml:7", "radius");
+  expectBadInputAt(lightpath("-q " + s), locate(s, 7, "<string"), "parameter \"radius\" of \"sphere\" must be a float, not a string");
 }
 
 TEST_F(CommandLine, MissingMeshFile) {
   const std::string s = writeScene("mesh.xml", "  <shape type=\"obj\"><string name=\"filename\" value=\"nothere.obj\"/></shape>");
-  expectError(lightpath("-q " + s), "mesh.xml:7", "nothere.obj");
+  expectBadInputAt(lightpath("-q " + s), locate(s, 7, "<string"), "file not found: " + (dir_ / "nothere.obj").string());
 }
 
 TEST_F(CommandLine, MissingTextureFile) {
   const std::string s = writeScene(
       "tex.xml", "  <shape type=\"sphere\"><bsdf type=\"diffuse\">\n    <texture type=\"bitmap\" name=\"reflectance\"><string "
                  "name=\"filename\" value=\"nothere.png\"/></texture></bsdf></shape>");
-  expectError(lightpath("-q " + s), "tex.xml:8", "nothere.png");
+  expectBadInputAt(lightpath("-q " + s), locate(s, 8, "<string"), "file not found: " + (dir_ / "nothere.png").string());
 }
 
 TEST_F(CommandLine, MissingAndUnreadableSceneFiles) {
-  expectError(lightpath("-q " + (dir_ / "absent.xml").string()), "absent.xml", "");
+  const std::string absent = (dir_ / "absent.xml").string();
+  expectBadInput(lightpath("-q " + absent), "scene file \"" + absent + "\" does not exist");
   // A folder where a file is expected (root can read any file, so permissions prove nothing).
-  fs::create_directories(dir_ / "folder.xml");
-  expectError(lightpath("-q " + (dir_ / "folder.xml").string()), "folder.xml", "");
+  const std::string folder = (dir_ / "folder.xml").string();
+  fs::create_directories(folder);
+  expectBadInput(lightpath("-q " + folder), "scene file \"" + folder + "\" is a directory");
 }
 
 TEST_F(CommandLine, OutOfRangeParameters) {
-  expectError(lightpath("-q " + writeScene("depth.xml", "  <shape type=\"sphere\"/>",
-                                           "<integer name=\"maxDepth\" value=\"0\"/>")),
-              "depth.xml:2", "maxDepth");
-  expectError(lightpath("-q " + writeScene("radius.xml", "  <shape type=\"sphere\"><float name=\"radius\" value=\"-1\"/></shape>")),
-              "radius.xml:7", "radius");
+  const std::string depth = writeScene("depth.xml", "  <shape type=\"sphere\"/>", "<integer name=\"maxDepth\" value=\"0\"/>");
+  expectBadInputAt(lightpath("-q " + depth), locate(depth, 2, "<integer"), "\"maxDepth\": must be -1 (unbounded) or at least 1");
+  const std::string radius = writeScene("radius.xml", "  <shape type=\"sphere\"><float name=\"radius\" value=\"-1\"/></shape>");
+  expectBadInputAt(lightpath("-q " + radius), locate(radius, 7, "<float"), "\"radius\": must be positive");
 }
 
 TEST_F(CommandLine, UnreadParameterWarnsAndFailsUnderW) {
@@ -137,17 +181,18 @@ TEST_F(CommandLine, UnreadParameterWarnsAndFailsUnderW) {
   const std::string out = (dir_ / "out.exr").string();
   const CliRun warn = lightpath("-q -o " + out + " " + s);
   EXPECT_EQ(warn.exitCode, 0) << warn.output;
-  EXPECT_NE(warn.output.find("unread.xml:7"), std::string::npos) << warn.output;
+  EXPECT_NE(warn.output.find(locate(s, 7, "<float")), std::string::npos) << warn.output;
   EXPECT_NE(warn.output.find("radiuss"), std::string::npos) << warn.output;
-  expectError(lightpath("-q -w -o " + out + " " + s), "unread.xml:7", "radiuss");
+  expectBadInputAt(lightpath("-q -w -o " + out + " " + s), locate(s, 7, "<float"),
+                   "parameter \"radiuss\" is not used by \"sphere\" (warnings are errors: -w)");
 }
 
 TEST_F(CommandLine, BadOptionsAreUsageErrors) {
-  EXPECT_EQ(lightpath("--spp 0 x.xml").exitCode, 2);
-  EXPECT_EQ(lightpath("-p -3 x.xml").exitCode, 2);
-  EXPECT_EQ(lightpath("--bogus x.xml").exitCode, 2);
-  EXPECT_EQ(lightpath("-D novalue x.xml").exitCode, 2);
-  EXPECT_EQ(lightpath("").exitCode, 2);
+  expectUsageError(lightpath("--spp 0 x.xml"), "lightpath: --spp needs a positive number");
+  expectUsageError(lightpath("-p -3 x.xml"), "lightpath: -p needs a positive number of threads");
+  expectUsageError(lightpath("--bogus x.xml"), "lightpath: unrecognised option '--bogus'");
+  expectUsageError(lightpath("-D novalue x.xml"), "lightpath: -D expects name=value, got \"novalue\"");
+  expectUsageError(lightpath(""), "lightpath: no scene file given");
   EXPECT_EQ(lightpath("--help").exitCode, 0);
 }
 
@@ -188,11 +233,13 @@ TEST_F(CommandLine, StrategiesSwitchWritesPerStrategyImages) {
   const CliRun path = lightpath("-q -i path --strategies --spp 1 -o " + out + " " + s);
   EXPECT_EQ(path.exitCode, 0) << path.output;
   EXPECT_NE(path.output.find("\"strategies\" is not used by \"path\""), std::string::npos) << path.output;
-  expectError(lightpath("-q -w -i path --strategies --spp 1 -o " + out + " " + s), "st.xml:2", "strategies");
+  expectBadInputAt(lightpath("-q -w -i path --strategies --spp 1 -o " + out + " " + s), locate(s, 2, "<integrator"),
+                   "parameter \"strategies\" is not used by \"path\"");
 
   const std::string bare = (dir_ / "bare.xml").string();
   std::ofstream(bare) << "<scene version=\"0.6.0\">\n  <sensor type=\"perspective\"/>\n</scene>\n";
-  expectError(lightpath("-q --strategies -o " + out + " " + bare), "bare.xml:1", "needs an integrator");
+  expectBadInputAt(lightpath("-q --strategies -o " + out + " " + bare), locate(bare, 1, "<scene"),
+                   "--strategies needs an integrator: the scene names none");
 }
 
 TEST_F(CommandLine, FailedRenderLeavesTheExistingOutputIntact) {
@@ -201,7 +248,7 @@ TEST_F(CommandLine, FailedRenderLeavesTheExistingOutputIntact) {
   ASSERT_EQ(lightpath("-q --spp 1 -o " + out + " " + good).exitCode, 0);
   const auto before = fs::file_size(out);
   const std::string bad = writeScene("broken.xml", "  <shape type=\"sphere\"><float name=\"radius\" value=\"x\"/></shape>");
-  EXPECT_NE(lightpath("-q -o " + out + " " + bad).exitCode, 0);
+  expectBadInputAt(lightpath("-q -o " + out + " " + bad), locate(bad, 7, "value=\"x\""), "is not a number");
   EXPECT_EQ(fs::file_size(out), before);
   EXPECT_NO_THROW(lp::readImage(out));
 }
