@@ -20,10 +20,7 @@ namespace {
 std::string furnace() { return lptest::sourceDir() + "/scenes/furnace/scene.xml"; }
 
 std::shared_ptr<Scene> load(const std::string& path, const Defines& d, const std::string& params) {
-  std::string why;
-  auto scene = bdpttest::loadScene(path, d, params, why);
-  if (!scene) ADD_FAILURE() << why;
-  return scene;
+  return bdpttest::loadScene(path, d, params);
 }
 
 // Sum of the images named s<s>-t<t>-weighted (only s >= 2 and t >= 2 with innerOnly).

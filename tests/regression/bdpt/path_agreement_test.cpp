@@ -10,10 +10,7 @@ using namespace lp;
 
 namespace {
 std::shared_ptr<Scene> load(const std::string& path, const Defines& d, const std::string& params) {
-  std::string why;
-  auto scene = bdpttest::loadScene(path, d, params, why);
-  if (!scene) ADD_FAILURE() << why;
-  return scene;
+  return bdpttest::loadScene(path, d, params);
 }
 }  // namespace
 

@@ -8,7 +8,7 @@
 namespace bdpttest {
 
 std::shared_ptr<lp::Scene> loadScene(const std::string& path, const lp::Defines& defines,
-                                     const std::string& integratorXml, std::string& why) {
+                                     const std::string& integratorXml) {
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
@@ -23,13 +23,7 @@ std::shared_ptr<lp::Scene> loadScene(const std::string& path, const lp::Defines&
       xml.insert(close + 1, integratorXml);
     }
   }
-  lp::XmlNodePtr root = lp::parseSceneString(xml, path, defines);
-  const auto missing = lp::missingPlugins(*root);
-  if (!missing.empty()) {
-    why = missing.front().describe() + " (" + std::to_string(missing.size()) + " plugin(s) missing)";
-    return nullptr;
-  }
-  return lp::buildScene(root);
+  return lp::buildScene(lp::parseSceneString(xml, path, defines));
 }
 
 lp::Image render(lp::Scene& scene, uint32_t spp, uint64_t seed) {

@@ -10,10 +10,9 @@
 namespace bdpttest {
 
 // Loads `path` with `defines`; `integratorXml` (e.g. `<boolean name="strategies" value="true"/>`)
-// is added inside the file's <integrator> element. Returns an empty pointer and sets `why`
-// when plugins are missing.
+// is added inside the file's <integrator> element. Errors are LoadErrors, as for any scene.
 std::shared_ptr<lp::Scene> loadScene(const std::string& path, const lp::Defines& defines,
-                                     const std::string& integratorXml, std::string& why);
+                                     const std::string& integratorXml);
 
 // Renders `spp` passes with `seed`; the scene's own sampler count is ignored.
 lp::Image render(lp::Scene& scene, uint32_t spp, uint64_t seed);

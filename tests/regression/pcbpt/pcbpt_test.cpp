@@ -24,13 +24,8 @@ struct Rendered {
 Rendered renderFile(const std::string& integrator, const std::string& path, Defines d, const std::string& params,
                     uint32_t spp, uint64_t seed, int threads = 2) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-  std::string why;
   d["integrator"] = integrator;
-  auto scene = bdpttest::loadScene(path, d, params, why);
-  if (!scene) {
-    ADD_FAILURE() << why;
-    return {};
-  }
+  auto scene = bdpttest::loadScene(path, d, params);
   scene->sensor().sampler().setSeed(seed);
   scene->sensor().sampler().setSampleCount(int(spp));
   RenderOptions ro;
@@ -174,9 +169,8 @@ TEST(PcbptIntegrator, BadParametersAreErrorsAtTheirLine) {
       {R"(<string name="misCounts" value="sometimes"/>)", "misCounts"},
   };
   for (const auto& [params, name] : bad) {
-    std::string why;
     try {
-      bdpttest::loadScene(furnace(), {{"integrator", "pcbpt"}}, params, why);
+      bdpttest::loadScene(furnace(), {{"integrator", "pcbpt"}}, params);
       ADD_FAILURE() << params << " was accepted";
     } catch (const LoadError& e) {
       const std::string message = e.describe();

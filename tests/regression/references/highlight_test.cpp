@@ -19,7 +19,6 @@
 #include "core/emitter/emitter.h"
 #include "core/film/film.h"
 #include "core/integrator/integrator.h"
-#include "core/plugin/plugin.h"
 #include "core/sensor/sensor.h"
 #include "core/stats.h"
 #include <cmath>
@@ -117,7 +116,6 @@ TEST(VeachBidirHighlight, PixelMeansEqualTheQuadratureOfTheMirroredLamp) {
               << "depths) " << ref.full.at(p.x, p.y, 0) << " (halves " << ref.halfA.at(p.x, p.y, 0) << ", "
               << ref.halfB.at(p.x, p.y, 0) << ")\n";
     for (const std::string integrator : {"path", "bdpt"}) {
-      if (!lp::PluginRegistry::instance().exists(lp::ObjectKind::Integrator, integrator)) continue;
       auto scene = lp::loadScene(benchFile(), {{"integrator", integrator}, {"maxDepth", "2"}});
       const PixelEstimate e = monteCarlo(*scene, p, h.samples);
       std::cout << "  " << integrator << ", " << h.samples << " samples: " << e.mean.x << " " << e.mean.y << " "

@@ -7,7 +7,6 @@
 // a few pixels and the variance estimate from two renders would be unstable.
 #include "common/integrators.h"
 #include "common/render.h"
-#include "core/plugin/plugin.h"
 #include <algorithm>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -170,8 +169,6 @@ class ReferenceTest : public ::testing::TestWithParam<RefCase> {};
 TEST_P(ReferenceTest, BiasTestAgainstMitsuba) {
   LP_REQUIRE_SHARED();
   const RefCase& c = GetParam();
-  if (!lp::PluginRegistry::instance().exists(lp::ObjectKind::Integrator, c.integrator))
-    GTEST_SKIP() << "integrator plugin " << c.integrator << " is not built";
   RefRow row;
   ASSERT_TRUE(findRow(c.key, row)) << c.key << " is not in refs.tsv";
   const lptest::Reference ref = lptest::loadReference(row.reference);

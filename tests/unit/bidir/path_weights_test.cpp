@@ -180,13 +180,6 @@ Checked checkScene(const std::string& xml, int samples) {
   return checked;
 }
 
-bool pluginsPresent(const std::string& xml, std::string& why) {
-  const auto missing = missingPlugins(*parseSceneString(xml, "bidir-test.xml"));
-  if (missing.empty()) return true;
-  why = missing.front().describe();
-  return false;
-}
-
 }  // namespace
 
 TEST(BidirPathWeights, AreaLightInADiffuseBox) {
@@ -205,10 +198,7 @@ TEST(BidirPathWeights, PointLightHasNoHittingStrategy) {
 }
 
 TEST(BidirPathWeights, SpecularVerticesWithAreaAndPointLights) {
-  const std::string xml = sceneXml(areaLight + pointLight, specularSpheres + diffuseSphere);
-  std::string why;
-  if (!pluginsPresent(xml, why)) GTEST_SKIP() << "BSDF plugins missing: " << why;
-  const Checked c = checkScene(xml, 800);
+  const Checked c = checkScene(sceneXml(areaLight + pointLight, specularSpheres + diffuseSphere), 800);
   EXPECT_GT(c.paths, 3000);
   EXPECT_GT(c.withDelta, 100) << "paths through the mirror and the glass must be among those checked";
 }

@@ -16,7 +16,6 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <sstream>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -300,9 +299,9 @@ TEST(PluginDocs, DocsMatchTheGeneratedReference) {
 
 namespace {
 
-// Every shared scene file loads completely (all plugins present, no error) or, while a
-// plugin is still missing, reports exactly the missing plugins and nothing else — never a crash.
-TEST(SharedScenes, EveryBenchAndSceneFileLoadsOrNamesWhatIsMissing) {
+// Every shared scene file loads completely: --check reports no problem (exit 0, and -q
+// leaves nothing to print).
+TEST(SharedScenes, EveryBenchAndSceneFileLoads) {
   LP_REQUIRE_SHARED();
   int files = 0;
   for (const auto& dir : fs::directory_iterator(lptest::sharedDir() + "/scenes")) {
@@ -312,13 +311,8 @@ TEST(SharedScenes, EveryBenchAndSceneFileLoadsOrNamesWhatIsMissing) {
       ++files;
       const CliRun r = lightpath("--check -q " + file.string());
       EXPECT_FALSE(r.crashed) << file;
-      if (r.exitCode == 0) continue;
-      EXPECT_EQ(r.exitCode, 1) << file << ": " << r.output;
-      std::istringstream lines(r.output);
-      std::string line;
-      while (std::getline(lines, line))
-        EXPECT_TRUE(line.find("unknown") != std::string::npos || line.find("plugin(s) missing") != std::string::npos)
-            << file << ": " << line;
+      EXPECT_EQ(r.exitCode, 0) << file << ": " << r.output;
+      EXPECT_EQ(r.output, "") << file;
     }
   }
   EXPECT_EQ(files, 13);
