@@ -20,7 +20,7 @@ class Sampler : public Object {
   // Starts the stream of sample `index` of `pixel`. Dimension counting restarts at 0.
   virtual void startPixelSample(const Vec2i& pixel, uint32_t index) = 0;
   // Starts a stream not tied to a pixel (light paths and caches of one pass): keyed by
-  // (stream, index, seed).
+  // (stream, index, seed), all 64 bits of the index.
   virtual void startStream(uint64_t stream, uint64_t index) = 0;
   virtual float next1D() = 0;
   virtual Point2 next2D() = 0;

@@ -59,7 +59,9 @@ class SobolSampler final : public Sampler {
     dimension_ = 0;
   }
   void startStream(uint64_t stream, uint64_t index) override {
-    key_ = hashValues(stream, 0x5eed5eedULL, seed_);
+    // The low 32 bits are the point's index in the sequence; the high ones (the importance
+    // cache puts the pass there) pick another scramble, so each pass draws new points.
+    key_ = hashValues(stream, 0x5eed5eedULL, seed_, index >> 32);
     index_ = uint32_t(index);
     dimension_ = 0;
   }

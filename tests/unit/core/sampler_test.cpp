@@ -49,6 +49,28 @@ TEST_P(SamplerTest, DifferentKeysDiffer) {
   EXPECT_NE(base, stream(*t, {5, 7}, 2));
 }
 
+std::vector<float> streamValues(lp::Sampler& s, uint64_t stream, uint64_t index) {
+  s.startStream(stream, index);
+  std::vector<float> v;
+  for (int i = 0; i < 8; ++i) v.push_back(s.next1D());
+  return v;
+}
+
+// startStream(stream, index) streams (the importance cache's paths, index = pass << 32 | path)
+// differ in every part of their key. Broken variant rejected, which sobol was: an index cut to
+// its low 32 bits, so every pass of the cache drew the same paths.
+TEST_P(SamplerTest, StreamsDifferInEveryPartOfTheirKey) {
+  auto s = makeSampler(GetParam(), 0), t = makeSampler(GetParam(), 1);
+  const uint64_t pass = 1ull << 32;
+  const auto base = streamValues(*s, 77, 5);
+  EXPECT_EQ(base, streamValues(*s, 77, 5));
+  EXPECT_NE(base, streamValues(*s, 78, 5)) << "stream";
+  EXPECT_NE(base, streamValues(*s, 77, 6)) << "index, low bits";
+  EXPECT_NE(base, streamValues(*s, 77, 5 + pass)) << "index, high bits (the pass)";
+  EXPECT_NE(base, streamValues(*s, 77, 5 + 3 * pass)) << "index, high bits (the pass)";
+  EXPECT_NE(base, streamValues(*t, 77, 5)) << "seed";
+}
+
 TEST_P(SamplerTest, ValuesInUnitIntervalWithUniformMean) {
   auto s = makeSampler(GetParam());
   double sum = 0;
