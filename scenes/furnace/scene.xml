@@ -10,6 +10,7 @@
 	<default name="maxDepth" value="-1"/>
 	<default name="width" value="32"/>
 	<default name="height" value="32"/>
+	<default name="sampler" value="independent"/>
 
 	<integrator type="$integrator">
 		<integer name="maxDepth" value="$maxDepth"/>
@@ -20,7 +21,7 @@
 		<transform name="toWorld">
 			<lookat origin="0.2, -0.3, 0.5" target="-0.4, 0.2, -1" up="0, 1, 0"/>
 		</transform>
-		<sampler type="independent">
+		<sampler type="$sampler">
 			<integer name="sampleCount" value="$spp"/>
 		</sampler>
 		<film type="hdrfilm">
