@@ -15,6 +15,7 @@
 	<default name="height" value="32"/>
 	<default name="shape" value="cube"/>
 	<default name="fov" value="70"/>
+	<default name="sampler" value="independent"/>
 
 	<integrator type="$integrator">
 		<integer name="maxDepth" value="$maxDepth"/>
@@ -25,7 +26,7 @@
 		<transform name="toWorld">
 			<lookat origin="0.2, -0.3, 0.5" target="-0.4, 0.2, -1" up="0, 1, 0"/>
 		</transform>
-		<sampler type="independent">
+		<sampler type="$sampler">
 			<integer name="sampleCount" value="$spp"/>
 		</sampler>
 		<film type="hdrfilm">
