@@ -18,7 +18,7 @@ namespace {
 
 struct Rendered {
   Image image;
-  uint64_t invalid = 0;
+  uint64_t invalid = 0;  // asserted zero by renderExpectingValidSamples
 };
 
 // Renders the scene file with `integrator` (the files read it as $integrator) and `params` added
@@ -185,10 +185,9 @@ TEST(PcbptIntegrator, BadParametersAreErrorsAtTheirLine) {
 // cache's connections and the strategies made as bdpt makes them. With a box filter (the
 // furnace's) they add up to the image, and the cache's part carries the inner paths.
 TEST(PcbptIntegrator, PartImagesAddUpToTheImage) {
-  std::string why;
   auto scene = bdpttest::loadScene(furnace(), {{"integrator", "pcbpt"}, {"width", "16"}, {"height", "12"}, {"maxDepth", "4"}},
-                                   R"(<boolean name="strategies" value="true"/>)", why);
-  ASSERT_TRUE(scene) << why;
+                                   R"(<boolean name="strategies" value="true"/>)");
+  ASSERT_TRUE(scene);
   const Image img = bdpttest::render(*scene, 8, 5);
   Image cache, bdpt;
   for (auto& [name, image] : scene->integrator().extraImages(8)) {
