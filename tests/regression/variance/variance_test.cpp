@@ -64,6 +64,9 @@ const std::vector<VarianceCase>& cases() {
   return c;
 }
 
+// For GoogleTest's names of the cases (and ctest's): the case name, not the struct's bytes.
+std::ostream& operator<<(std::ostream& os, const VarianceCase& c) { return os << c.name; }
+
 class PixelVariance : public ::testing::TestWithParam<VarianceCase> {};
 
 TEST_P(PixelVariance, DoesNotExceedTheRecordedValue) {
