@@ -1,4 +1,5 @@
 #include "core/bidir/strategies.h"
+#include "core/bidir/walk.h"
 #include "core/emitter/emitter.h"
 #include "core/scene/scene.h"
 
@@ -31,6 +32,19 @@ void StrategyRecorder::record(int s, int t, const Spectrum& value, const MisPath
     images_.add(s, t, raster, keep ? weighted : Spectrum(0.f), value, splat);
     images_.addToPart(part_, raster, keep ? weighted : Spectrum(0.f), splat);
   }
+}
+
+Subpaths traceSubpaths(const Scene& scene, const Vec2i& pixel, Sampler& sampler, const BidirOptions& options,
+                       PathStorage& store, Point2& raster) {
+  raster = Point2(pixel) + sampler.next2D();
+  Ray ray;
+  const Spectrum sensorWeight = scene.sensor().sampleRay(raster, sampler.next2D(), ray);
+  Subpaths paths;
+  paths.z = store.sensor;
+  paths.nz = traceSensorPath(scene, ray, sensorWeight, sampler, {options.sensorVertices(), options.rrDepth}, store.sensor);
+  paths.y = store.emitter;
+  paths.ny = traceEmitterPath(scene, sampler, {options.emitterVertices(), options.rrDepth}, store.emitter);
+  return paths;
 }
 
 void runStrategies(const Scene& scene, const Subpaths& paths, const Point2& raster, Sampler& sampler,

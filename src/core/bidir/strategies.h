@@ -5,6 +5,7 @@
 #pragma once
 #include "core/bidir/connect.h"
 #include "core/bidir/options.h"
+#include "core/bidir/path_storage.h"
 #include "core/bidir/strategy_images.h"
 #include "core/integrator/integrator.h"
 
@@ -69,6 +70,12 @@ struct Subpaths {
   const PathVertex* y = nullptr;
   int ny = 0;
 };
+
+// The first draws of a bidirectional pixel sample, the same for bdpt and pcbpt: the film position
+// in `pixel` (returned in `raster`), the camera ray, the sensor subpath and one emitter subpath,
+// walked as far as `options` allows into `store`.
+Subpaths traceSubpaths(const Scene& scene, const Vec2i& pixel, Sampler& sampler, const BidirOptions& options,
+                       PathStorage& store, Point2& raster);
 
 // Evaluates the strategies of `which` with s + t - 1 <= maxDepth and hands each sample to
 // `out`; `raster` is the pixel sample's film position. The order of the sampler's draws is

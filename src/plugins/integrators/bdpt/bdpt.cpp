@@ -3,7 +3,6 @@
 // over all strategies of its path. Everything but the plugin's shape lives in core/bidir.
 #include "core/bidir/path_storage.h"
 #include "core/bidir/strategies.h"
-#include "core/bidir/walk.h"
 #include "core/integrator/integrator.h"
 #include "core/plugin/plugin.h"
 #include "core/scene/scene.h"
@@ -22,15 +21,8 @@ class BidirectionalPathTracer final : public Integrator {
   void renderSample(const Scene& scene, const Vec2i& pixel, Sampler& sampler, SampleSink& sink) const override {
     using namespace bidir;
     PathStorage& store = threadPathStorage();
-    const Point2 raster = Point2(pixel) + sampler.next2D();
-    Ray ray;
-    const Spectrum sensorWeight = scene.sensor().sampleRay(raster, sampler.next2D(), ray);
-    Subpaths paths;
-    paths.z = store.sensor;
-    paths.nz = traceSensorPath(scene, ray, sensorWeight, sampler, {options_.sensorVertices(), options_.rrDepth},
-                               store.sensor);
-    paths.y = store.emitter;
-    paths.ny = traceEmitterPath(scene, sampler, {options_.emitterVertices(), options_.rrDepth}, store.emitter);
+    Point2 raster;
+    const Subpaths paths = traceSubpaths(scene, pixel, sampler, options_, store, raster);
     MisPath mis{store.mis, 0};
     StrategyRecorder recorder(options_, StrategyCounts{options_.lightImage}, images_, sink, store.counts);
     runStrategies(scene, paths, raster, sampler, options_, StrategySet::All, mis, recorder);

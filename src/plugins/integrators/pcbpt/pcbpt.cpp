@@ -7,7 +7,6 @@
 // (eq. 3.7, 3.8) through per-strategy sample counts; the weights ignore q (thesis, sec. 3.3).
 #include "core/bidir/path_storage.h"
 #include "core/bidir/strategies.h"
-#include "core/bidir/walk.h"
 #include "core/cache/importance_cache.h"
 #include "core/integrator/integrator.h"
 #include "core/log.h"
@@ -111,14 +110,8 @@ class ProbabilisticConnections final : public Integrator {
   void renderSample(const Scene& scene, const Vec2i& pixel, Sampler& sampler, SampleSink& sink) const override {
     using namespace bidir;
     PathStorage& store = threadPathStorage();
-    const Point2 raster = Point2(pixel) + sampler.next2D();
-    Ray ray;
-    const Spectrum sensorWeight = scene.sensor().sampleRay(raster, sampler.next2D(), ray);
-    Subpaths paths;
-    paths.z = store.sensor;
-    paths.nz = traceSensorPath(scene, ray, sensorWeight, sampler, settings_.sensorWalk, store.sensor);
-    paths.y = store.emitter;
-    paths.ny = traceEmitterPath(scene, sampler, settings_.emitterWalk, store.emitter);
+    Point2 raster;
+    const Subpaths paths = traceSubpaths(scene, pixel, sampler, options_, store, raster);
     MisPath mis{store.mis, 0};
     StrategyRecorder recorder(options_, counts_, images_, sink, store.counts);
     const bool cached = cache_.usable();
