@@ -18,7 +18,6 @@ namespace {
 
 struct Rendered {
   Image image;
-  uint64_t invalid = 0;  // asserted zero by renderExpectingValidSamples
 };
 
 // Renders the scene file with `integrator` (the files read it as $integrator) and `params` added
@@ -33,7 +32,7 @@ Rendered renderFile(const std::string& integrator, const std::string& path, Defi
   RenderOptions ro;
   ro.progress = false;
   RenderResult r = lptest::renderExpectingValidSamples(*scene, ro, path + " " + integrator + " " + params);
-  return {r.image, r.counters.invalidSamples};
+  return {r.image};
 }
 
 struct Agreement {
