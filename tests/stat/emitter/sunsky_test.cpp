@@ -133,6 +133,114 @@ TEST(SunSky, SolarPositionFromDateAndPlace) {
   EXPECT_GT(luminance(byDate->evalEnvironment(Vec3(0, 1, 0))), 0.f);
 }
 
+// Hosek-Wilkie, pinned to the published dataset (ArHosekSkyModelData_RGB.h of the authors'
+// reference implementation, version 1.4a): the blue channel's block "albedo 0, turbidity 4" of
+// datasetRGB3 (six Bezier control points of the nine parameters A, B, C, D, E, F, G, I, H) and its
+// row of datasetRGBRad3, quoted here, evaluated by this test's own reading of the paper's
+// equation (9) and section 5. Shown to fail: swapping H and I in the plugin's unpacking.
+const double kPublishedBlue[6][9] = {
+    {-1.448662e+00, -5.799075e-01, -2.833268e+01, 2.858023e+01, -9.134061e-03, 4.404783e-01, -2.709026e-06, 3.029357e+00, 5.540071e-01},
+    {-2.061772e+00, -1.145190e+00, 7.918478e+00, -7.212525e+00, -2.020760e-02, 2.962715e-01, 4.689670e-02, 8.517209e-01, 2.334587e-01},
+    {-6.413755e-01, 1.780425e-01, -2.412919e+00, 1.064484e+00, -1.949986e-02, 6.769741e-01, -1.752760e-01, 7.262714e+00, 1.325869e+00},
+    {-1.304871e+00, -3.975581e-01, 1.219002e+00, 7.285178e-01, -2.710105e-01, 7.779727e-01, 3.247139e-01, -8.818168e-01, 1.839517e-01},
+    {-1.001104e+00, -1.994801e-01, 3.676742e-01, -1.409737e+00, 2.901555e-01, 2.506940e-01, 2.468899e-03, 3.398923e+00, 8.584645e-01},
+    {-1.111552e+00, -2.487204e-01, 7.410842e-01, 1.703749e+00, -5.007855e+00, 1.057763e+00, 1.354511e-01, 2.088715e+00, 6.600013e-01}};
+const double kPublishedBlueRadiance[6] = {9.073074e-01, 2.330536e+00, -5.577596e+00, 1.961615e+01, 1.688365e+01, 1.446955e+01};
+
+// Blue radiance of the published block at solar elevation `elevation`, by de Casteljau's
+// construction of the quintic Bezier curve in x = (elevation / (pi/2))^(1/3).
+double publishedBlue(double elevation, double theta, double gamma) {
+  const double x = std::cbrt(elevation / (0.5 * Pi));
+  auto bezier = [x](double p[6]) {
+    for (int level = 5; level > 0; --level)
+      for (int i = 0; i < level; ++i) p[i] = (1.0 - x) * p[i] + x * p[i + 1];
+    return p[0];
+  };
+  double q[9];
+  for (int k = 0; k < 9; ++k) {
+    double p[6];
+    for (int i = 0; i < 6; ++i) p[i] = kPublishedBlue[i][k];
+    q[k] = bezier(p);
+  }
+  double r[6];
+  for (int i = 0; i < 6; ++i) r[i] = kPublishedBlueRadiance[i];
+  const double scale = bezier(r);
+  const double A = q[0], B = q[1], C = q[2], D = q[3], E = q[4], F = q[5], G = q[6], I = q[7], H = q[8];
+  const double cg = std::cos(gamma), ct = std::cos(theta);
+  const double mie = (1.0 + cg * cg) / std::pow(1.0 + H * H - 2.0 * H * cg, 1.5);
+  return scale * (1.0 + A * std::exp(B / (ct + 0.01))) * (C + D * std::exp(E * gamma) + F * cg * cg + G * mie + I * std::sqrt(ct));
+}
+
+TEST(SunSky, HosekWilkieMatchesThePublishedDataset) {
+  for (double elevationDeg : {90.0, 11.25, 40.0, 2.0}) {
+    const double elevation = elevationDeg * Pi / 180.0;
+    const HosekWilkieSky sky(4.0, Spectrum(0.f), elevation);
+    for (double thetaDeg : {0.0, 30.0, 60.0, 85.0})
+      for (double gammaDeg : {3.0, 20.0, 60.0, 120.0, 170.0}) {
+        const double theta = thetaDeg * Pi / 180.0, gamma = gammaDeg * Pi / 180.0;
+        const double expected = publishedBlue(elevation, theta, gamma);
+        EXPECT_NEAR(sky.radiance(theta, gamma).z, expected, 1e-5 * std::abs(expected))
+            << "elevation " << elevationDeg << ", theta " << thetaDeg << ", gamma " << gammaDeg;
+      }
+  }
+  // The reference implementation blends the parameters and the radiance scale linearly in
+  // albedo, each on its own, so half albedo lies between the two skies but is not their mean.
+  const double elevation = 0.6;
+  const float dark = HosekWilkieSky(4.0, Spectrum(0.f), elevation).radiance(0.8, 0.9).z;
+  const float bright = HosekWilkieSky(4.0, Spectrum(1.f), elevation).radiance(0.8, 0.9).z;
+  const float half = HosekWilkieSky(4.0, Spectrum(0.5f), elevation).radiance(0.8, 0.9).z;
+  EXPECT_GT(half, dark);
+  EXPECT_LT(half, bright);
+}
+
+// Preetham's sun, pinned to appendix A.2 worked by hand: at 550 nm, zenith 0, turbidity 3:
+// Kasten's air mass m = 0.999494, Rayleigh exp(-0.008735 * 0.55^-4.08 * m) = 0.904762, Angstrom
+// beta = 0.0923907 and exp(-beta * 0.55^-1.3 * m) = 0.818010, ozone exp(-0.085 * 0.35 * m) =
+// 0.970703, times Iqbal's extraterrestrial 25503.8 W / (m^2 sr nm): 18322.5. At 720 nm, zenith
+// 60 degrees (m = 1.99276): 19427.2 * Rayleigh 0.935666 * aerosol 0.754125 * ozone (k = 0.014)
+// 0.990283 * water vapour (k = 1, w = 2 cm) 0.876711 = 11901.2. At 450 nm, zenith 80 degrees,
+// turbidity 6: 219.25. Shown to fail: a Rayleigh exponent of -4 instead of -4.08.
+TEST(SunSky, PreethamSunMatchesAppendixA2ByHand) {
+  EXPECT_NEAR(preethamSunSpectralRadiance(550.0, 0.0, 3.0), 18322.5, 0.5);
+  EXPECT_NEAR(preethamSunSpectralRadiance(720.0, 60.0 * Pi / 180.0, 3.0), 11901.2, 0.5);
+  EXPECT_NEAR(preethamSunSpectralRadiance(450.0, 80.0 * Pi / 180.0, 6.0), 219.25, 0.05);
+  // The RGB value's luminance is the spectrum weighted by the CIE 1931 ybar of the published
+  // 10 nm table (380..780 nm), not by the analytic fit the plugin uses: within 1%.
+  const double ybar[41] = {0.000039, 0.00012, 0.000396, 0.00121, 0.004, 0.0116, 0.023, 0.038, 0.06, 0.09098, 0.13902,
+                           0.20802,  0.323,   0.503,    0.71,    0.862, 0.954,  0.99495, 0.995, 0.952, 0.87, 0.757,
+                           0.631,    0.503,   0.381,    0.265,   0.175, 0.107,  0.061, 0.032, 0.017, 0.00821, 0.004102,
+                           0.002091, 0.001047, 0.00052, 0.000249, 0.00012, 0.00006, 0.00003, 0.000015};
+  for (double thetaDeg : {10.0, 50.0, 80.0}) {
+    double weighted = 0, norm = 0;
+    for (int i = 0; i < 41; ++i) {
+      weighted += ybar[i] * preethamSunSpectralRadiance(380.0 + 10.0 * i, thetaDeg * Pi / 180.0, 3.0);
+      norm += ybar[i];
+    }
+    const double Y = weighted / norm;
+    EXPECT_NEAR(luminance(preethamSunRadiance(thetaDeg * Pi / 180.0, 3.0)), Y, 0.01 * Y) << thetaDeg;
+  }
+}
+
+// The solar position against the worked example of NREL's Solar Position Algorithm (I. Reda and
+// A. Andreas, NREL/TP-560-34302, 2004/2008, table A5.1): Golden, Colorado, 2003-10-17 12:30:30
+// local time (UTC-7), latitude 39.742476, longitude -105.1786: topocentric zenith 50.11162 and
+// azimuth 194.34024 degrees. SPA's zenith includes atmospheric refraction for 820 mbar and 11 C
+// (its equation 42: 0.01633 degrees at that elevation), which PSA leaves out, so the geometric
+// zenith is 50.12795. PSA's stated accuracy is 0.5 arcminutes (0.0083 degrees): the bound is
+// 0.01 degrees; ours is 50.1299 and 194.3390. Shown to fail: a sidereal time 12 s late (an
+// hour angle 0.05 degrees off) gives 50.1395 and 194.4019. Not seen: the parallax term (0.0019
+// degrees here) and the aberration constant (0.0065 degrees) are below the bound.
+TEST(SunSky, SolarPositionMatchesTheSpaWorkedExample) {
+  DateTimePlace golden;
+  golden.year = 2003; golden.month = 10; golden.day = 17; golden.hour = 12; golden.minute = 30; golden.second = 30;
+  golden.latitude = 39.742476; golden.longitude = -105.1786; golden.timezone = -7;
+  const SunPosition p = computeSunPosition(golden);
+  std::cout << "PSA at the SPA example: zenith " << p.zenith * 180.0 / Pi << ", azimuth " << p.azimuth * 180.0 / Pi
+            << " degrees\n";
+  EXPECT_NEAR(p.zenith * 180.0 / Pi, 50.11162 + 0.01633, 0.01);
+  EXPECT_NEAR(p.azimuth * 180.0 / Pi, 194.34024, 0.01);
+}
+
 TEST(SunSky, BadParametersAreLoadErrors) {
   Properties both = sunsky(Vec3(0, 1, 0));
   both.setFloat("hour", 12.f);

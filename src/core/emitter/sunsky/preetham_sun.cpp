@@ -72,27 +72,28 @@ Spectrum xyzToLinearSRGB(const Vec3d& c) {
                   float(0.0556434 * c.x - 0.2040259 * c.y + 1.0572252 * c.z));
 }
 
-Spectrum preethamSunRadiance(double theta, double turbidity) {
+double preethamSunSpectralRadiance(double lambda, double theta, double turbidity) {
   // Appendix A.2: Angstrom's turbidity coefficient beta from the turbidity T, and the relative
   // optical mass m of Kasten's formula for the zenith angle theta (in degrees inside).
   const double beta = 0.04608365822050 * turbidity - 0.04586025928522;
   const double thetaDeg = theta * 180.0 / M_PI;
   const double m = 1.0 / (std::cos(theta) + 0.15 * std::pow(93.885 - thetaDeg, -1.253));
   const double alpha = 1.3, ozoneCm = 0.35, waterCm = 2.0;
+  const double micron = lambda / 1000.0;
+  const double tauR = std::exp(-m * 0.008735 * std::pow(micron, -4.08));  // Rayleigh
+  const double tauA = std::exp(-m * beta * std::pow(micron, -alpha));     // aerosols
+  const double tauO = std::exp(-m * kOzoneTable(lambda) * ozoneCm);       // ozone
+  const double kg = kGasTable(lambda), kwa = kWaterTable(lambda);
+  const double tauG = std::exp(-1.41 * kg * m / std::pow(1.0 + 118.93 * kg * m, 0.45));  // mixed gases
+  const double tauWA = std::exp(-0.2385 * kwa * waterCm * m / std::pow(1.0 + 20.07 * kwa * waterCm * m, 0.45));
+  return kSolarTable(lambda) * tauR * tauA * tauO * tauG * tauWA;
+}
 
-  // Attenuated spectrum on 350..800 nm every 5 nm, linear in between (zero outside), then
+Spectrum preethamSunRadiance(double theta, double turbidity) {
+  // The attenuated spectrum on 350..800 nm every 5 nm, linear in between (zero outside), then
   // X, Y, Z = integral of L * matching function / integral of ybar over 360..830 nm.
   double samples[91];
-  for (int i = 0; i < 91; ++i) {
-    const double lambda = 350.0 + 5.0 * i, micron = lambda / 1000.0;
-    const double tauR = std::exp(-m * 0.008735 * std::pow(micron, -4.08));     // Rayleigh
-    const double tauA = std::exp(-m * beta * std::pow(micron, -alpha));        // aerosols
-    const double tauO = std::exp(-m * kOzoneTable(lambda) * ozoneCm);          // ozone
-    const double kg = kGasTable(lambda), kwa = kWaterTable(lambda);
-    const double tauG = std::exp(-1.41 * kg * m / std::pow(1.0 + 118.93 * kg * m, 0.45));  // mixed gases
-    const double tauWA = std::exp(-0.2385 * kwa * waterCm * m / std::pow(1.0 + 20.07 * kwa * waterCm * m, 0.45));
-    samples[i] = kSolarTable(lambda) * tauR * tauA * tauO * tauG * tauWA;
-  }
+  for (int i = 0; i < 91; ++i) samples[i] = preethamSunSpectralRadiance(350.0 + 5.0 * i, theta, turbidity);
   Vec3d xyz(0.0);
   double yIntegral = 0.0;
   for (int l = 360; l <= 830; ++l) {

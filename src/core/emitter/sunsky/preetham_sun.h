@@ -16,6 +16,10 @@ constexpr double SunAngularRadiusDegrees = 0.5358 * 0.5;
 // zenith angle `theta` (radians) through an atmosphere of the given turbidity.
 Spectrum preethamSunRadiance(double theta, double turbidity);
 
+// The same sun's spectral radiance at one wavelength (nm), W / (m^2 sr nm): the
+// extraterrestrial spectrum times the transmittances of appendix A.2.
+double preethamSunSpectralRadiance(double lambdaNm, double theta, double turbidity);
+
 // CIE 1931 2-degree colour matching functions, by the multi-lobe piecewise-Gaussian fit of
 // C. Wyman, P.-P. Sloan and P. Shirley, "Simple Analytic Approximations to the CIE XYZ Color
 // Matching Functions", JCGT 2(2), 2013, equation 2.
