@@ -127,17 +127,16 @@ Spectrum connectSensor(const Scene& scene, const PathVertex* y, int s, Sampler& 
   return L.beta * f * We;
 }
 
-Spectrum connectVertices(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t, MisPath& mis) {
-  mis.n = 0;
-  if (s < 1 || t < 2) return Spectrum(0.f);
+bool prepareConnection(const PathVertex* y, int s, const PathVertex* z, int t, PendingConnection& out) {
+  if (s < 1 || t < 2) return false;
   const PathVertex& L = y[s - 1];
   const PathVertex& C = z[t - 1];
   const bool onEmitter = L.kind == VertexKind::Emitter;
-  if (!canScatterSmoothly(C)) return Spectrum(0.f);
-  if (onEmitter ? !(L.emitter && L.emitter->isOnSurface()) : !canScatterSmoothly(L)) return Spectrum(0.f);
+  if (!canScatterSmoothly(C)) return false;
+  if (onEmitter ? !(L.emitter && L.emitter->isOnSurface()) : !canScatterSmoothly(L)) return false;
   const Vec3 d = C.p() - L.p();
   const float dist2 = glm::dot(d, d);
-  if (!(dist2 > 0.f)) return Spectrum(0.f);
+  if (!(dist2 > 0.f)) return false;
   const Vec3 dir = d / std::sqrt(dist2);
   Spectrum fL;
   float cosL;
@@ -149,15 +148,22 @@ Spectrum connectVertices(const Scene& scene, const PathVertex* y, int s, const P
     fL = L.bsdf->eval(L.si, L.si.wi, wo, TransportMode::Importance);
     cosL = std::abs(Frame::cosTheta(wo));
   }
-  if (isBlack(fL)) return Spectrum(0.f);
+  if (isBlack(fL)) return false;
   const Vec3 woC = C.si.toLocal(-dir);
   const Spectrum fC = C.bsdf->eval(C.si, C.si.wi, woC, TransportMode::Radiance);
-  if (isBlack(fC)) return Spectrum(0.f);
-  const Spectrum value = L.beta * fL * fC * C.beta * (cosL * std::abs(Frame::cosTheta(woC)) / dist2);
-  if (isBlack(value)) return Spectrum(0.f);
-  if (scene.occluded(spawnRayBetween(L.p(), L.ng(), C.p(), C.ng()))) return Spectrum(0.f);
+  if (isBlack(fC)) return false;
+  out.value = L.beta * fL * fC * C.beta * (cosL * std::abs(Frame::cosTheta(woC)) / dist2);
+  if (isBlack(out.value)) return false;
+  out.shadow = spawnRayBetween(L.p(), L.ng(), C.p(), C.ng());
+  return true;
+}
+
+Spectrum connectVertices(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t, MisPath& mis) {
+  mis.n = 0;
+  PendingConnection c;
+  if (!prepareConnection(y, s, z, t, c) || scene.occluded(c.shadow)) return Spectrum(0.f);
   buildMisPath(scene, y, s, z, t, nullptr, mis);
-  return value;
+  return c.value;
 }
 
 }  // namespace bidir

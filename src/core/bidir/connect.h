@@ -49,6 +49,16 @@ Spectrum connectSensor(const Scene& scene, const PathVertex* y, int s, Sampler& 
 // s >= 1, t >= 2 through the two subpaths' own end vertices (for s = 1: y_0 on a surface emitter).
 Spectrum connectVertices(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t, MisPath& mis);
 
+// connectVertices in two halves, for a caller that traces the visibility of many connections
+// together (pcbpt's K connections at one sensor vertex, as one Embree stream query): the
+// unoccluded contribution and its shadow ray, or false when the strategy gives black without a
+// ray. A visible connection's MIS view then comes from buildMisPath(scene, y, s, z, t, nullptr).
+struct PendingConnection {
+  Spectrum value{0.f};
+  Ray shadow;
+};
+bool prepareConnection(const PathVertex* y, int s, const PathVertex* z, int t, PendingConnection& out);
+
 // Fills `mis` for the path y_0 .. y_{s-1} z_{t-1} .. z_0, with the densities at the two
 // connection ends and their neighbours recomputed for this path. A vertex the connection made
 // itself (y_0 of next-event estimation, z_0 at the sensor) is passed as a one-vertex subpath;

@@ -154,7 +154,10 @@ class ProbabilisticConnections final : public Integrator {
     logInfo("pcbpt: " + why + "; such passes use the bdpt strategies alone, without the importance cache");
   }
 
-  // Algorithm 4.2: K probabilistic connections at every sensor vertex z_{t-1}, t >= 2.
+  // Algorithm 4.2: K probabilistic connections at every sensor vertex z_{t-1}, t >= 2. The
+  // draws of one vertex are made first and their shadow rays, which all end at z_{t-1}, traced
+  // together as one Embree stream query (in chunks of up to ConnectionChunk); the random numbers
+  // and the order of the recorded samples are those of one connection after the other.
   void connectThroughCache(const Scene& scene, const bidir::Subpaths& paths, const Point2& raster, Sampler& sampler,
                            bidir::MisPath& mis, bidir::StrategyRecorder& out) const {
     const cache::EmitterPool& pool = cache_.pool();
@@ -162,22 +165,44 @@ class ProbabilisticConnections final : public Integrator {
     const double norm = 1.0 / (double(connections_) * double(settings_.emitterPaths));
     size_t rows[cache::MaxNeighbours];
     double weights[cache::MaxNeighbours];
+    struct Draw {
+      const bidir::PathVertex* y;
+      int s;
+      double q;
+      bidir::PendingConnection c;
+    };
+    Draw draws[ConnectionChunk];
+    Ray rays[ConnectionChunk];
+    uint8_t blocked[ConnectionChunk];
     for (int t = 2; t <= paths.nz && t + 1 <= maxLength; ++t) {
       const bidir::PathVertex& C = paths.z[t - 1];
       if (!bidir::canScatterSmoothly(C)) continue;
       const cache::ConnectionMixture q = cache_.mixtureAt(C.p(), rows, weights);
-      for (int k = 0; k < connections_; ++k) {
-        // 48 random bits: the search resolves probabilities far below one float's 2^-24.
-        const double xi = double(sampler.next1D()) + double(sampler.next1D()) * 0x1p-24;
-        double qj = 0.0;
-        const cache::PoolVertex& v = pool.vertex(q.sample(xi, qj));
-        const int s = int(v.s);
-        if (s + t - 1 > maxLength) continue;
-        const Spectrum value = bidir::connectVertices(scene, pool.path(v.path), s, paths.z, t, mis);
-        out.record(s, t, value * float(norm / qj), mis, raster, false);
+      for (int first = 0; first < connections_; first += ConnectionChunk) {
+        const int chunk = std::min(ConnectionChunk, connections_ - first);
+        int n = 0;
+        for (int k = 0; k < chunk; ++k) {
+          // 48 random bits: the search resolves probabilities far below one float's 2^-24.
+          const double xi = double(sampler.next1D()) + double(sampler.next1D()) * 0x1p-24;
+          Draw& d = draws[n];
+          const cache::PoolVertex& v = pool.vertex(q.sample(xi, d.q));
+          d.s = int(v.s);
+          d.y = pool.path(v.path);
+          if (d.s + t - 1 > maxLength || !bidir::prepareConnection(d.y, d.s, paths.z, t, d.c)) continue;
+          rays[n++] = d.c.shadow;
+        }
+        scene.occluded(rays, size_t(n), blocked);
+        for (int i = 0; i < n; ++i) {
+          if (blocked[i]) continue;
+          const Draw& d = draws[i];
+          bidir::buildMisPath(scene, d.y, d.s, paths.z, t, nullptr, mis);
+          out.record(d.s, t, d.c.value * float(norm / d.q), mis, raster, false);
+        }
       }
     }
   }
+
+  static constexpr int ConnectionChunk = 16;
 
   // The two part images of `strategies`: samples of the cache's connections, and of the
   // strategies bdpt makes the same way (all of them in a pass without a cache).
