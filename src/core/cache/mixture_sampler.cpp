@@ -22,6 +22,16 @@ ConnectionMixture::ConnectionMixture(const CdfTable& table, const size_t* rows, 
   uniformPerIndex_ = pool_ > 0 ? uniform / double(pool_) : 0.0;
 }
 
+double ConnectionMixture::blockCdf(size_t b) const {
+  if (b < MemoBlocks && (blockKnown_[b / 64] >> (b % 64) & 1u)) return blockQ_[b];
+  const double qb = combine(b * CdfTable::BlockSize, [&](int i) { return coarse_[i][b - 1]; });
+  if (b < MemoBlocks) {
+    blockQ_[b] = qb;
+    blockKnown_[b / 64] |= uint64_t(1) << (b % 64);
+  }
+  return qb;
+}
+
 size_t ConnectionMixture::sample(double xi, double& q) const {
   // Invariant: Q(lo) <= xi < Q(hi). First between block boundaries b * BlockSize (read from the
   // coarse rows), then inside the one block (read from the full rows).
@@ -31,7 +41,7 @@ size_t ConnectionMixture::sample(double xi, double& q) const {
   size_t bLo = 0, bHi = (pool_ + B - 1) / B;
   while (bHi - bLo > 1) {
     const size_t b = bLo + (bHi - bLo) / 2;  // 0 < b * B < P
-    const double qb = combine(b * B, [&](int i) { return coarse_[i][b - 1]; });
+    const double qb = blockCdf(b);
     if (qb <= xi) {
       bLo = b;
       qLo = qb;

@@ -47,6 +47,14 @@ class ConnectionMixture {
 
   // The non-empty records' rows with (1 - u) w_k / Scale; the uniform share and the weights of
   // empty records (which stand for the uniform distribution) folded into one term per index.
+  // Q at the block boundaries that a draw probed, kept for the next draws from the same mixture
+  // (pcbpt makes K of them per query point, and the first bisection steps are the same for all):
+  // still evaluated lazily, only where probed, and the same doubles as without the memo.
+  static constexpr size_t MemoBlocks = 256;
+  mutable double blockQ_[MemoBlocks];
+  mutable uint64_t blockKnown_[MemoBlocks / 64] = {};
+  double blockCdf(size_t b) const;
+
   const uint16_t* rows_[MaxNeighbours];
   const uint16_t* coarse_[MaxNeighbours];
   double scaledWeights_[MaxNeighbours];
