@@ -41,6 +41,31 @@ inline lp::RenderResult renderExpectingValidSamples(lp::Scene& scene, const lp::
   return result;
 }
 
+// The scene of `r`, loaded as the command line would, with `r`'s spp (not yet seeded).
+inline std::shared_ptr<lp::Scene> loadRequestScene(const RenderRequest& r) {
+  lp::XmlNodePtr root = lp::parseSceneFile(r.scene, r.defines);
+  lp::app::overrideIntegrator(*root, r.integrator);
+  lp::app::addDefaultIntegrator(*root);
+  std::shared_ptr<lp::Scene> scene = lp::buildScene(root);
+  scene->sensor().sampler().setSampleCount(int(r.spp));
+  return scene;
+}
+
+// Independent renders of one loaded scene, one per seed (the scene is loaded once).
+inline std::vector<lp::RenderResult> renderSeeds(const RenderRequest& r, const std::vector<uint64_t>& seeds) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, size_t(r.threads));
+  std::shared_ptr<lp::Scene> scene = loadRequestScene(r);
+  std::vector<lp::RenderResult> out;
+  for (uint64_t seed : seeds) {
+    scene->sensor().sampler().setSeed(seed);
+    scene->sensor().sampler().setSampleCount(int(r.spp));
+    lp::RenderOptions ro;
+    ro.progress = false;
+    out.push_back(renderExpectingValidSamples(*scene, ro, r.scene + " seed " + std::to_string(seed)));
+  }
+  return out;
+}
+
 inline lp::RenderResult renderScene(const RenderRequest& r) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, size_t(r.threads));
   lp::XmlNodePtr root = lp::parseSceneFile(r.scene, r.defines);

@@ -1,5 +1,5 @@
 lp_add_test(test_image LABELS unit SOURCES
-  image_io_test.cpp image_write_test.cpp image_truncation_test.cpp compare_test.cpp bias_test_test.cpp
+  image_io_test.cpp image_write_test.cpp image_truncation_test.cpp compare_test.cpp bias_test_test.cpp block_test_test.cpp
   shared_references_test.cpp lpdiff_test.cpp stb_writer.cpp)
 # compare_test and bias_test_test test lightpath-metrics; the tests write JPEG/HDR/half-float files
 # with stb and OpenEXR directly, and run lpdiff.
