@@ -108,18 +108,31 @@ BlockTestResult runBlockTest(const std::vector<Image>& renders, const Image& ref
   r.referenceShare = r.judged ? referenceShare / double(r.judged) : 0.0;
   r.ratioPass = r.ratio <= options.maxRatio;
 
-  // Channel means over pixels, as in the pair test.
+  // Channel means over pixels: within meanTolerance of the reference's, or, where the image
+  // mean itself is that noisy, within meanSigmas standard errors (from the spread of the n
+  // renders' means, which holds whatever correlates a render's pixels, and the halves' spread).
   r.meanPass = true;
-  const std::vector<double> refMeans = channelMeans(reference);
+  const std::vector<double> refMeans = channelMeans(reference), meansA = channelMeans(halfA),
+                            meansB = channelMeans(halfB);
+  std::vector<std::vector<double>> renderMeans;
+  for (const Image& image : renders) renderMeans.push_back(channelMeans(image));
   for (int c = 0; c < r.channels; ++c) {
+    const size_t k = size_t(c);
     double m = 0;
-    for (const Image& image : renders) m += channelMeans(image)[size_t(c)];
-    m = options.scale * m / n;
+    for (const auto& means : renderMeans) m += options.scale * means[k];
+    m /= n;
+    double spread = 0;
+    for (const auto& means : renderMeans) spread += (options.scale * means[k] - m) * (options.scale * means[k] - m);
+    const double halves = (meansA[k] - meansB[k]) * (meansA[k] - meansB[k]) / 4.0;
+    const double standardError = std::sqrt(spread / (n - 1) / n + halves);
     r.meanOurs.push_back(m);
-    r.meanReference.push_back(refMeans[size_t(c)]);
-    const double ratio = refMeans[size_t(c)] != 0 ? m / refMeans[size_t(c)] : (m == 0 ? 1.0 : HUGE_VAL);
+    r.meanReference.push_back(refMeans[k]);
+    const double ratio = refMeans[k] != 0 ? m / refMeans[k] : (m == 0 ? 1.0 : HUGE_VAL);
     r.meanRatio.push_back(ratio);
-    if (!(std::abs(ratio - 1.0) <= options.meanTolerance)) r.meanPass = false;
+    r.meanRelativeError.push_back(refMeans[k] != 0 ? standardError / refMeans[k] : 0.0);
+    const bool close = std::abs(ratio - 1.0) <= options.meanTolerance;
+    const bool withinNoise = std::abs(m - refMeans[k]) <= options.meanSigmas * standardError;
+    if (!(close || withinNoise)) r.meanPass = false;
   }
   r.pass = r.ratioPass && r.meanPass && r.nonFiniteValues == 0;
 
@@ -131,8 +144,10 @@ BlockTestResult runBlockTest(const std::vector<Image>& renders, const Image& ref
      << (r.ratioPass ? " <= " : " > ") << options.maxRatio << (r.ratioPass ? " (pass)" : " (FAIL)") << "; "
      << r.judged << " block-channels judged, " << r.capped << " capped at " << options.cap
      << "; the reference's share of the variance " << r.referenceShare << ". Channel means against R:";
-  for (int c = 0; c < r.channels; ++c) os << " x" << r.meanRatio[size_t(c)];
-  os << " (tolerance " << options.meanTolerance << (r.meanPass ? ", pass)" : ", FAIL)");
+  for (int c = 0; c < r.channels; ++c)
+    os << " x" << r.meanRatio[size_t(c)] << " (se " << r.meanRelativeError[size_t(c)] << ")";
+  os << ", tolerance " << options.meanTolerance << " or " << options.meanSigmas << " se"
+     << (r.meanPass ? " (pass)" : " (FAIL)");
   if (r.nonFiniteValues) os << "; " << r.nonFiniteValues << " non-finite values (FAIL)";
   os << ". Verdict: " << (r.pass ? "PASS." : "FAIL.");
   r.report = os.str();

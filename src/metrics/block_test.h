@@ -35,7 +35,8 @@ struct BlockTestOptions {
   int blockSize = 4;
   double cap = 25.0;            // largest t^2 one block may contribute
   double maxRatio = 1.15;       // pass when T / E[T] <= this
-  double meanTolerance = 0.01;  // and every channel mean within this of the reference's
+  double meanTolerance = 0.01;  // and every channel mean within this of the reference's,
+  double meanSigmas = 3.0;      // or within this many standard errors of the mean
   double scale = 1.0;           // multiplies our renders first (shows that the test has teeth)
 };
 
@@ -49,6 +50,7 @@ struct BlockTestResult {
   double ratio = 0;             // T / E[T]
   double referenceShare = 0;    // mean over judged blocks of var_ref / v
   std::vector<double> meanOurs, meanReference, meanRatio;
+  std::vector<double> meanRelativeError;  // standard error of our mean over the reference's mean
   size_t nonFiniteValues = 0;
   bool ratioPass = false, meanPass = false, pass = false;
   std::string report;
