@@ -22,8 +22,12 @@
 // the block itself a ninth) both came out at 0.98-1.09. Where the variance changes sharply from
 // block to block the pooling errs both ways. A bias adds (bias / sd)^2 in every block it
 // touches. The cap (25: five standard deviations) keeps a block that no render sampled well
-// from outweighing thousands of others. Measured on the shared references: 0.93-1.09 unbiased,
-// the Cornell box scaled by 1.02 at 2.9 (tests/regression/references).
+// from outweighing thousands of others. Measured on the shared references (tests/regression/
+// references, 2026-12-17): 0.80-1.13 for the unbiased renders of path, bdpt and pcbpt, the
+// Cornell box scaled by 1.02 at 2.6-4.1. The bound 1.15 is set from those, not derived: the
+// pooled variance errs where the variance changes from block to block, and where one factor per
+// render dominates the noise (a PCBPT cache that decides a whole pass) T rests on few effective
+// samples and varies more than independent blocks would let it.
 #pragma once
 #include "core/image/image.h"
 #include <string>

@@ -193,6 +193,64 @@ TEST(SunSky, HosekWilkieMatchesThePublishedDataset) {
   EXPECT_LT(half, bright);
 }
 
+// Two more published pieces: the red channel's block "albedo 0, turbidity 3" of datasetRGB1
+// (its shape, without the radiance scale: ratios of radiances), and the last control point of the
+// blue block "albedo 0, turbidity 3" with its datasetRGBRad3 row (at solar elevation 90 degrees
+// only the last control point counts), which with the turbidity-4 block above pins the blend
+// between integer turbidities.
+const double kPublishedRed3[6][9] = {
+    {-1.135338e+00, -1.716160e-01, -1.499253e+00, 2.373491e+00, -1.654023e-01, 9.566404e-01, 1.113453e-01, 4.528473e+00, 6.579439e-01},
+    {-1.132780e+00, -1.456214e-01, -1.736672e+00, 1.756589e+00, -1.087003e-01, 3.757927e-01, 2.525070e-01, 7.178513e+00, 5.003814e-01},
+    {-1.167176e+00, -2.927225e-01, 5.727667e+00, -3.139244e+00, -6.425204e-01, 2.822634e+00, -1.457812e-01, -6.787080e+00, 1.017072e+00},
+    {-1.042529e+00, 4.110823e-02, -4.000629e+00, 4.362364e+00, 1.090540e+00, -1.338674e+00, 8.246964e-01, 1.095249e+01, 2.912211e-01},
+    {-1.061598e+00, -2.096143e-01, 3.803155e+00, -7.977069e+00, -3.637880e+00, 3.707671e+00, -1.903128e-01, -3.397953e+00, 9.971500e-01},
+    {-1.073560e+00, -2.077964e-01, 1.492052e+00, 1.626322e+01, -5.015304e+00, -4.059889e-01, 2.659782e-01, 6.395380e-01, 5.634436e-01}};
+const double kPublishedBlue3Last[9] = {-1.087130e+00, -2.038013e-01, 7.260801e-01, 9.164376e-01, -5.006183e+00,
+                                       1.511271e+00,  1.257134e-01,  2.715439e+00, 6.201652e-01};
+const double kPublishedBlue3LastRadiance = 1.400530e+01;
+
+// Equation (9) for one parameter set (A, B, C, D, E, F, G, I, H).
+double equation9(const double* q, double theta, double gamma) {
+  const double A = q[0], B = q[1], C = q[2], D = q[3], E = q[4], F = q[5], G = q[6], I = q[7], H = q[8];
+  const double cg = std::cos(gamma), ct = std::cos(theta);
+  const double mie = (1.0 + cg * cg) / std::pow(1.0 + H * H - 2.0 * H * cg, 1.5);
+  return (1.0 + A * std::exp(B / (ct + 0.01))) * (C + D * std::exp(E * gamma) + F * cg * cg + G * mie + I * std::sqrt(ct));
+}
+
+TEST(SunSky, HosekWilkieRedShapeAndTurbidityBlendMatchThePublishedDataset) {
+  // Red, turbidity 3, elevation 25 degrees: every direction's radiance relative to the zenith's.
+  // Shown to fail: H and I swapped in the plugin.
+  const double elevation = 25.0 * Pi / 180.0, x = std::cbrt(elevation / (0.5 * Pi));
+  double q[9];
+  for (int k = 0; k < 9; ++k) {
+    double p[6];
+    for (int i = 0; i < 6; ++i) p[i] = kPublishedRed3[i][k];
+    for (int level = 5; level > 0; --level)
+      for (int i = 0; i < level; ++i) p[i] = (1.0 - x) * p[i] + x * p[i + 1];
+    q[k] = p[0];
+  }
+  const HosekWilkieSky red(3.0, Spectrum(0.f), elevation);
+  const double zenithOurs = red.radiance(0.0, 65.0 * Pi / 180.0).x, zenithPublished = equation9(q, 0.0, 65.0 * Pi / 180.0);
+  for (double thetaDeg : {20.0, 50.0, 80.0})
+    for (double gammaDeg : {5.0, 40.0, 100.0, 160.0}) {
+      const double theta = thetaDeg * Pi / 180.0, gamma = gammaDeg * Pi / 180.0;
+      const double expected = equation9(q, theta, gamma) / zenithPublished;
+      EXPECT_NEAR(red.radiance(theta, gamma).x / zenithOurs, expected, 1e-5 * expected) << thetaDeg << " " << gammaDeg;
+    }
+  // Turbidity 3.25 at elevation 90 degrees: parameters and scale 3/4 of the way from the
+  // turbidity-4 block's last control point to the turbidity-3 one's. Shown to fail: the two
+  // blend weights exchanged in the plugin.
+  double mid[9];
+  for (int k = 0; k < 9; ++k) mid[k] = 0.75 * kPublishedBlue3Last[k] + 0.25 * kPublishedBlue[5][k];
+  const double scale = 0.75 * kPublishedBlue3LastRadiance + 0.25 * kPublishedBlueRadiance[5];
+  const HosekWilkieSky blend(3.25, Spectrum(0.f), 0.5 * Pi);
+  for (double thetaDeg : {0.0, 45.0, 80.0}) {
+    const double theta = thetaDeg * Pi / 180.0, gamma = theta;  // the sun at the zenith: gamma = theta
+    const double expected = scale * equation9(mid, theta, gamma);
+    EXPECT_NEAR(blend.radiance(theta, gamma).z, expected, 1e-5 * expected) << thetaDeg;
+  }
+}
+
 // Preetham's sun, pinned to appendix A.2 worked by hand: at 550 nm, zenith 0, turbidity 3:
 // Kasten's air mass m = 0.999494, Rayleigh exp(-0.008735 * 0.55^-4.08 * m) = 0.904762, Angstrom
 // beta = 0.0923907 and exp(-beta * 0.55^-1.3 * m) = 0.818010, ozone exp(-0.085 * 0.35 * m) =

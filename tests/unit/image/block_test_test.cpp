@@ -86,6 +86,42 @@ TEST(BlockTest, SkewedNoiseWithTheRightMeanPasses) {
   }
 }
 
+TEST(BlockTest, AMeanAsNoisyAsARendersCommonFactorIsJudgedByItsStandardError) {
+  // Each render carries one common factor of standard deviation 3% (as a PCBPT cache does for a
+  // whole pass), so the mean of eight has a standard error of about 1.1%. The first group (of the
+  // seeds tried in order) whose mean is more than 1% off and within three standard errors: the
+  // fixed 1% alone fails it, and scaled by 1.1 it fails. Such a group's block ratio is about one
+  // draw of F(1, 7) (the common factor's t^2), whatever the number of blocks: printed, it is why
+  // the block test is less stable where one factor per render dominates (block_test.h).
+  const lp::Image truth = truthImage(160, 90);
+  const lp::Image refA = noisyRender(truth, 0.002, 7), refB = noisyRender(truth, 0.002, 8);
+  const lp::Image ref = lp::scaledAverage(refA, refB, 1.0);
+  bool found = false;
+  for (uint64_t seed = 1; seed <= 50 && !found; ++seed) {
+    std::mt19937_64 engine(seed);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    std::vector<lp::Image> renders;
+    for (int i = 0; i < 8; ++i) {
+      lp::Image image = noisyRender(truth, 0.01, 100 * seed + uint64_t(i));
+      const double u1 = 1.0 - uniform(engine), u2 = uniform(engine);
+      const float f = float(1.0 + 0.03 * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2));
+      for (float& v : image.pixels) v *= f;
+      renders.push_back(image);
+    }
+    const lp::BlockTestResult r = lp::runBlockTest(renders, ref, refA, refB);
+    if (std::abs(r.meanRatio[0] - 1.0) <= 0.01 || !r.meanPass) continue;
+    found = true;
+    std::cout << "seed " << seed << ": " << r.report << "\n";
+    lp::BlockTestOptions strict;
+    strict.meanSigmas = 0.0;
+    EXPECT_FALSE(lp::runBlockTest(renders, ref, refA, refB, strict).meanPass);
+    lp::BlockTestOptions biased;
+    biased.scale = 1.1;
+    EXPECT_FALSE(lp::runBlockTest(renders, ref, refA, refB, biased).meanPass);
+  }
+  EXPECT_TRUE(found);
+}
+
 TEST(BlockTest, NoiselessDifferenceCountsAsCappedAndBlackIsSkipped) {
   // Four identical renders (no variance) and an identical reference except one pixel.
   lp::Image image(8, 8, 3);

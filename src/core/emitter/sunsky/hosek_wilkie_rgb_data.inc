@@ -1,7 +1,7 @@
 // Coefficients of the RGB version of the Hosek-Wilkie sky model: L. Hosek and A. Wilkie,
 // "An Analytic Model for Full Spectral Sky-Dome Radiance", ACM TOG 31(4), SIGGRAPH 2012,
-// dataset version 1.1 (July 4th, 2012), as published with the authors' reference
-// implementation (http://cgg.mff.cuni.cz/projects/SkylightModelling/). Numbers only,
+// the RGB data of version 1.4a (February 22nd, 2013; RGB data since 1.2), as published with
+// the authors' reference implementation (http://cgg.mff.cuni.cz/projects/SkylightModelling/). Numbers only,
 // transcribed; the dataset's licence follows.
 //
 //   Copyright (c) 2012, Lukas Hosek and Alexander Wilkie. All rights reserved.
