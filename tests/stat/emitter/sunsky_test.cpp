@@ -147,28 +147,40 @@ const double kPublishedBlue[6][9] = {
     {-1.111552e+00, -2.487204e-01, 7.410842e-01, 1.703749e+00, -5.007855e+00, 1.057763e+00, 1.354511e-01, 2.088715e+00, 6.600013e-01}};
 const double kPublishedBlueRadiance[6] = {9.073074e-01, 2.330536e+00, -5.577596e+00, 1.961615e+01, 1.688365e+01, 1.446955e+01};
 
-// Blue radiance of the published block at solar elevation `elevation`, by de Casteljau's
-// construction of the quintic Bezier curve in x = (elevation / (pi/2))^(1/3).
-double publishedBlue(double elevation, double theta, double gamma) {
-  const double x = std::cbrt(elevation / (0.5 * Pi));
-  auto bezier = [x](double p[6]) {
-    for (int level = 5; level > 0; --level)
-      for (int i = 0; i < level; ++i) p[i] = (1.0 - x) * p[i] + x * p[i + 1];
-    return p[0];
-  };
-  double q[9];
+// The quintic Bezier curve through six published control points at x = (elevation /
+// (pi/2))^(1/3) (the paper's section 5), by de Casteljau's construction.
+double deCasteljau(double p[6], double x) {
+  for (int level = 5; level > 0; --level)
+    for (int i = 0; i < level; ++i) p[i] = (1.0 - x) * p[i] + x * p[i + 1];
+  return p[0];
+}
+double bezierX(double elevation) { return std::cbrt(elevation / (0.5 * Pi)); }
+
+// The nine parameters of a published block at x.
+void blockParameters(const double (*block)[9], double x, double q[9]) {
   for (int k = 0; k < 9; ++k) {
     double p[6];
-    for (int i = 0; i < 6; ++i) p[i] = kPublishedBlue[i][k];
-    q[k] = bezier(p);
+    for (int i = 0; i < 6; ++i) p[i] = block[i][k];
+    q[k] = deCasteljau(p, x);
   }
-  double r[6];
-  for (int i = 0; i < 6; ++i) r[i] = kPublishedBlueRadiance[i];
-  const double scale = bezier(r);
+}
+
+// Equation (9) for one parameter set (A, B, C, D, E, F, G, I, H).
+double equation9(const double* q, double theta, double gamma) {
   const double A = q[0], B = q[1], C = q[2], D = q[3], E = q[4], F = q[5], G = q[6], I = q[7], H = q[8];
   const double cg = std::cos(gamma), ct = std::cos(theta);
   const double mie = (1.0 + cg * cg) / std::pow(1.0 + H * H - 2.0 * H * cg, 1.5);
-  return scale * (1.0 + A * std::exp(B / (ct + 0.01))) * (C + D * std::exp(E * gamma) + F * cg * cg + G * mie + I * std::sqrt(ct));
+  return (1.0 + A * std::exp(B / (ct + 0.01))) * (C + D * std::exp(E * gamma) + F * cg * cg + G * mie + I * std::sqrt(ct));
+}
+
+// Blue radiance of the published block at solar elevation `elevation`.
+double publishedBlue(double elevation, double theta, double gamma) {
+  const double x = bezierX(elevation);
+  double q[9];
+  blockParameters(kPublishedBlue, x, q);
+  double r[6];
+  for (int i = 0; i < 6; ++i) r[i] = kPublishedBlueRadiance[i];
+  return deCasteljau(r, x) * equation9(q, theta, gamma);
 }
 
 TEST(SunSky, HosekWilkieMatchesThePublishedDataset) {
@@ -209,26 +221,12 @@ const double kPublishedBlue3Last[9] = {-1.087130e+00, -2.038013e-01, 7.260801e-0
                                        1.511271e+00,  1.257134e-01,  2.715439e+00, 6.201652e-01};
 const double kPublishedBlue3LastRadiance = 1.400530e+01;
 
-// Equation (9) for one parameter set (A, B, C, D, E, F, G, I, H).
-double equation9(const double* q, double theta, double gamma) {
-  const double A = q[0], B = q[1], C = q[2], D = q[3], E = q[4], F = q[5], G = q[6], I = q[7], H = q[8];
-  const double cg = std::cos(gamma), ct = std::cos(theta);
-  const double mie = (1.0 + cg * cg) / std::pow(1.0 + H * H - 2.0 * H * cg, 1.5);
-  return (1.0 + A * std::exp(B / (ct + 0.01))) * (C + D * std::exp(E * gamma) + F * cg * cg + G * mie + I * std::sqrt(ct));
-}
-
 TEST(SunSky, HosekWilkieRedShapeAndTurbidityBlendMatchThePublishedDataset) {
   // Red, turbidity 3, elevation 25 degrees: every direction's radiance relative to the zenith's.
   // Shown to fail: H and I swapped in the plugin.
-  const double elevation = 25.0 * Pi / 180.0, x = std::cbrt(elevation / (0.5 * Pi));
+  const double elevation = 25.0 * Pi / 180.0;
   double q[9];
-  for (int k = 0; k < 9; ++k) {
-    double p[6];
-    for (int i = 0; i < 6; ++i) p[i] = kPublishedRed3[i][k];
-    for (int level = 5; level > 0; --level)
-      for (int i = 0; i < level; ++i) p[i] = (1.0 - x) * p[i] + x * p[i + 1];
-    q[k] = p[0];
-  }
+  blockParameters(kPublishedRed3, bezierX(elevation), q);
   const HosekWilkieSky red(3.0, Spectrum(0.f), elevation);
   const double zenithOurs = red.radiance(0.0, 65.0 * Pi / 180.0).x, zenithPublished = equation9(q, 0.0, 65.0 * Pi / 180.0);
   for (double thetaDeg : {20.0, 50.0, 80.0})
