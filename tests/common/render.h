@@ -68,12 +68,8 @@ inline std::vector<lp::RenderResult> renderSeeds(const RenderRequest& r, const s
 
 inline lp::RenderResult renderScene(const RenderRequest& r) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, size_t(r.threads));
-  lp::XmlNodePtr root = lp::parseSceneFile(r.scene, r.defines);
-  lp::app::overrideIntegrator(*root, r.integrator);
-  lp::app::addDefaultIntegrator(*root);
-  std::shared_ptr<lp::Scene> scene = lp::buildScene(root);
+  std::shared_ptr<lp::Scene> scene = loadRequestScene(r);
   scene->sensor().sampler().setSeed(r.seed);
-  scene->sensor().sampler().setSampleCount(int(r.spp));
   lp::RenderOptions ro;
   ro.progress = false;
   return renderExpectingValidSamples(*scene, ro, r.scene + " with " + (r.integrator.empty() ? "its integrator" : r.integrator));

@@ -230,13 +230,11 @@ GroupOutcome judgeGroup(const RefCase& c, const lptest::Reference& ref, lptest::
               << " rectangle(s) blanked):\n";
   }
   out.result = lp::runBlockTest(images, judged.full, judged.halfA, judged.halfB);
-  lp::BlockTestOptions scaled;
-  scaled.scale = 1.02;
-  out.scaled = lp::runBlockTest(images, judged.full, judged.halfA, judged.halfB, scaled);
   for (double scale : kProbeScales) {
     lp::BlockTestOptions probe;
     probe.scale = scale;
     const lp::BlockTestResult p = lp::runBlockTest(images, judged.full, judged.halfA, judged.halfB, probe);
+    if (scale == 1.02) out.scaled = p;  // the 2%, one of the probes
     if (!p.pass && out.smallestSeenScale == 0) out.smallestSeenScale = scale;
     if (!p.ratioPass && out.ratioSeenScale == 0) out.ratioSeenScale = scale;
   }
