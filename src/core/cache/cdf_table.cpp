@@ -7,32 +7,71 @@ namespace cache {
 void CdfTable::reset(size_t rows, size_t poolSize) {
   rows_ = rows;
   pool_ = poolSize;
-  cdf_.assign(rows * poolSize, 0);
-  coarse_.assign(rows * blocks(), 0);
+  heads_.assign(rows * blocks(), 0);
+  rowStart_.assign(rows + 1, 0);
+  steps_.clear();
   empty_.assign(rows, 1);
+  pending_.assign(rows, {});
+}
+
+size_t CdfTable::bytes() const {
+  return heads_.size() * sizeof(uint32_t) + rowStart_.size() * sizeof(size_t) + steps_.size() * sizeof(Step) +
+         empty_.size();
 }
 
 void CdfTable::setRow(size_t r, const float* w) {
   double total = 0.0;
   for (size_t j = 0; j < pool_; ++j)
     if (w[j] > 0.f && std::isfinite(w[j])) total += double(w[j]);
-  uint16_t* row = cdf_.data() + r * pool_;
+  std::vector<uint64_t>& steps = pending_[r];
+  steps.clear();
   if (!(total > 0.0) || !std::isfinite(total)) {
     empty_[r] = 1;
     return;
   }
-  // Rounded running sums: monotone, and the last entry is exactly Scale.
+  // Rounded running sums: monotone, and the last is exactly Scale (the running sum adds the same
+  // doubles in the same order as the total). Only where the rounded value changes is kept.
   double running = 0.0;
+  uint32_t previous = 0;
   for (size_t j = 0; j < pool_; ++j) {
-    if (w[j] > 0.f && std::isfinite(w[j])) running += double(w[j]);
-    row[j] = uint16_t(std::lround(std::min(1.0, running / total) * Scale));
+    if (!(w[j] > 0.f && std::isfinite(w[j]))) continue;
+    running += double(w[j]);
+    const uint32_t f = j + 1 == pool_ ? Scale : uint32_t(std::lround(std::min(1.0, running / total) * Scale));
+    if (f != previous) steps.push_back(uint64_t(j) << 16 | f);
+    previous = f;
   }
-  row[pool_ - 1] = uint16_t(Scale);
-  uint16_t* coarse = coarse_.data() + r * blocks();
-  for (size_t b = 1; b * BlockSize <= pool_; ++b) coarse[b - 1] = row[b * BlockSize - 1];
   empty_[r] = 0;
 }
 
+void CdfTable::seal() {
+  for (size_t r = 0; r < rows_; ++r)
+    if (pending_[r].size() > 0xFFFFu) {  // more steps than a head can point past: uniform instead
+      pending_[r].clear();
+      empty_[r] = 1;
+    }
+  size_t total = 0;
+  for (const auto& s : pending_) total += s.size();
+  steps_.resize(total);
+  const size_t B = blocks();
+  size_t at = 0;
+  for (size_t r = 0; r < rows_; ++r) {
+    rowStart_[r] = at;
+    uint32_t* heads = heads_.data() + r * B;
+    const std::vector<uint64_t>& steps = pending_[r];
+    uint32_t f = 0;
+    size_t i = 0;
+    for (size_t b = 0; b < B; ++b) {
+      heads[b] = uint32_t(i) << 16 | f;
+      for (; i < steps.size() && (steps[i] >> 16) < (b + 1) * BlockSize; ++i, ++at) {
+        f = uint32_t(steps[i] & 0xFFFFu);
+        steps_[at] = Step{uint16_t(f), uint8_t((steps[i] >> 16) % BlockSize)};
+      }
+    }
+  }
+  rowStart_[rows_] = at;
+  pending_.clear();
+  pending_.shrink_to_fit();
+}
 
 }  // namespace cache
 }  // namespace lp

@@ -1,8 +1,19 @@
 // One discrete distribution per importance-cache record over the same pool of cached emitter
-// vertices, stored as a quantised cumulative distribution in one contiguous array (the thesis,
+// vertices, stored as a quantised cumulative distribution in contiguous memory (the thesis,
 // sec. 4.2: "we save the PMFs in contiguous memory"). The quantisation to 16 bits only changes
 // which distribution is sampled, never the estimator's correctness: the sampler evaluates the
 // same quantised values it searches (mixture_sampler.h), so q(j) is exact for what was drawn.
+//
+// Sparse rows: most of a record's pool vertices are occluded from it or face away (8% of the
+// entries are non-zero on veach-ajar, 4% on the White Room with the blinds down, 13-49% on the
+// other shared scenes), so a row keeps only the indices where its quantised CDF steps, each as
+// (F after it, its index within its block): 3 bytes per step instead of 2 bytes per pool vertex.
+// Per block of BlockSize indices one 32-bit head holds F at the block's start and where the
+// block's steps begin (relative to the row's first step), so a search reads the heads for the
+// block and one short run of steps inside it. F_r(j) is the same 16-bit integer as in a dense
+// row, so the sampler's arithmetic, and every image, is what a dense table gives. A row with
+// more than 65535 steps (only possible in a pool of more vertices) is kept as empty, i.e. as the
+// uniform distribution: a worse distribution for that record, never a wrong q.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -13,15 +24,22 @@ namespace cache {
 
 class CdfTable {
  public:
+  static constexpr uint32_t Scale = 65535;  // F = stored / Scale
+  static constexpr size_t BlockSize = 32;
+
   // Rows of `poolSize` entries each; every row starts out empty (see isEmpty).
   void reset(size_t rows, size_t poolSize);
   size_t rows() const { return rows_; }
   size_t poolSize() const { return pool_; }
-  size_t bytes() const { return (cdf_.size() + coarse_.size()) * sizeof(uint16_t) + empty_.size(); }
+  size_t blocks() const { return (pool_ + BlockSize - 1) / BlockSize; }
+  size_t bytes() const;
 
   // Fills row r from non-negative weights (poolSize of them); a row whose weights are all zero
-  // (or not finite) stays empty. Thread-safe for distinct rows.
+  // (or not finite) stays empty. Thread-safe for distinct rows. seal() must follow the last one
+  // before anything is read.
   void setRow(size_t r, const float* weights);
+  // Packs the rows set since reset into the contiguous arrays the readers use.
+  void seal();
 
   // An empty row stands for the uniform distribution (its record saw no pool vertex).
   bool isEmpty(size_t r) const { return empty_[r] != 0; }
@@ -30,24 +48,47 @@ class CdfTable {
     if (j == 0) return 0.0;
     if (j >= pool_) return 1.0;
     if (empty_[r]) return double(j) / double(pool_);
-    return double(cdf_[r * pool_ + j - 1]) * (1.0 / Scale);
+    return double(stored(r, j)) * (1.0 / Scale);
   }
-  // Row r's stored values: entry j - 1 is F_r(j) * Scale (non-empty rows only).
-  const uint16_t* row(size_t r) const { return cdf_.data() + r * pool_; }
-  // Every BlockSize-th of them, contiguous (entry b - 1 is F_r(b * BlockSize)): a search first
-  // finds the block in this short array, then the index inside one block of row(), so each
-  // draw touches two cache lines per record instead of one per bisection step.
-  static constexpr size_t BlockSize = 32;
-  size_t blocks() const { return (pool_ + BlockSize - 1) / BlockSize; }
-  const uint16_t* coarseRow(size_t r) const { return coarse_.data() + r * blocks(); }
+  // F_r(j) * Scale as stored, for 0 < j < poolSize (non-empty rows only).
+  uint32_t stored(size_t r, size_t j) const {
+    const Block k = block(r, j / BlockSize);
+    uint32_t f = k.start;
+    for (uint32_t i = 0; i < k.count && k.steps[i].index < j % BlockSize; ++i) f = k.steps[i].value;
+    return f;
+  }
 
-  static constexpr uint32_t Scale = 65535;  // F = stored / Scale
+  // One step of a row: F_r(b * BlockSize + index + 1) = value / Scale, for the block b it lies in.
+#pragma pack(push, 1)
+  struct Step {
+    uint16_t value;
+    uint8_t index;
+  };
+#pragma pack(pop)
+  static_assert(sizeof(Step) == 3, "a step is 3 bytes");
+  // Block b of row r: F at its start (F_r(b * BlockSize) * Scale) and its steps in index order;
+  // F is constant between steps.
+  struct Block {
+    uint32_t start;
+    const Step* steps;
+    uint32_t count;
+  };
+  // F_r(b * BlockSize) * Scale, b = 0 .. blocks() - 1, from the row's heads.
+  uint32_t blockStartValue(size_t r, size_t b) const { return heads_[r * blocks() + b] & 0xFFFFu; }
+  Block block(size_t r, size_t b) const {
+    const uint32_t* h = heads_.data() + r * blocks();
+    const Step* first = steps_.data() + rowStart_[r];
+    const uint32_t begin = h[b] >> 16, end = b + 1 < blocks() ? h[b + 1] >> 16 : uint32_t(rowStart_[r + 1] - rowStart_[r]);
+    return {h[b] & 0xFFFFu, first + begin, end - begin};
+  }
 
  private:
   size_t rows_ = 0, pool_ = 0;
-  std::vector<uint16_t> cdf_;  // row r holds F_r(1) .. F_r(poolSize) (F_r(poolSize) = Scale)
-  std::vector<uint16_t> coarse_;  // row r holds F_r(BlockSize), F_r(2 BlockSize), ...
+  std::vector<uint32_t> heads_;    // row r, block b: (first step - row's first step) << 16 | F at b's start
+  std::vector<size_t> rowStart_;   // row r's first step; rows() + 1 of them
+  std::vector<Step> steps_;
   std::vector<uint8_t> empty_;
+  std::vector<std::vector<uint64_t>> pending_;  // setRow's steps (pool index << 16 | value) until seal
 };
 
 }  // namespace cache

@@ -139,6 +139,7 @@ void ImportanceCache::build(const Scene& scene, const Sampler& prototype, uint32
       rays.local() += recordRow(scene, pool_, recordVertices[r], s.recordBsdf, s.streamShadowRays, sc);
       cdfs_.setRow(r, sc.weights.data());
     });
+  cdfs_.seal();
   std::vector<CacheRecord> records(R);
   for (size_t r = 0; r < R; ++r) records[r] = CacheRecord{recordVertices[r].p(), recordVertices[r].ng()};
   records_.build(std::move(records));

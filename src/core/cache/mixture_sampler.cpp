@@ -6,7 +6,7 @@ namespace cache {
 
 ConnectionMixture::ConnectionMixture(const CdfTable& table, const size_t* rows, const double* weights, int k,
                                      double uniformShare)
-    : pool_(table.poolSize()) {
+    : table_(&table), pool_(table.poolSize()) {
   k = std::min(k, MaxNeighbours);
   double uniform = k > 0 ? uniformShare : 1.0;
   for (int i = 0; i < k; ++i) {
@@ -14,8 +14,7 @@ ConnectionMixture::ConnectionMixture(const CdfTable& table, const size_t* rows, 
     if (table.isEmpty(rows[i])) {
       uniform += w;
     } else {
-      rows_[k_] = table.row(rows[i]);
-      coarse_[k_] = table.coarseRow(rows[i]);
+      rows_[k_] = rows[i];
       scaledWeights_[k_++] = w * (1.0 / CdfTable::Scale);
     }
   }
@@ -24,7 +23,7 @@ ConnectionMixture::ConnectionMixture(const CdfTable& table, const size_t* rows, 
 
 double ConnectionMixture::blockCdf(size_t b) const {
   if (b < MemoBlocks && (blockKnown_[b / 64] >> (b % 64) & 1u)) return blockQ_[b];
-  const double qb = combine(b * CdfTable::BlockSize, [&](int i) { return coarse_[i][b - 1]; });
+  const double qb = combine(b * CdfTable::BlockSize, [&](int i) { return table_->blockStartValue(rows_[i], b); });
   if (b < MemoBlocks) {
     blockQ_[b] = qb;
     blockKnown_[b / 64] |= uint64_t(1) << (b % 64);
@@ -52,15 +51,26 @@ size_t ConnectionMixture::sample(double xi, double& q) const {
   }
   lo = bLo * B;
   hi = std::min(bHi * B, pool_);
-  while (hi - lo > 1) {
-    const size_t mid = lo + (hi - lo) / 2;
-    const double qMid = cdf(mid);
-    if (qMid <= xi) {
-      lo = mid;
-      qLo = qMid;
-    } else {
-      hi = mid;
-      qHi = qMid;
+  if (hi - lo > 1) {
+    // Inside block bLo each record's F is its value at the block's start until its next step.
+    CdfTable::Block blocks[MaxNeighbours];
+    for (int i = 0; i < k_; ++i) blocks[i] = table_->block(rows_[i], bLo);
+    while (hi - lo > 1) {
+      const size_t mid = lo + (hi - lo) / 2;
+      const size_t within = mid - bLo * B;
+      const double qMid = combine(mid, [&](int i) {
+        const CdfTable::Block& k = blocks[i];
+        uint32_t f = k.start;
+        for (uint32_t n = 0; n < k.count && k.steps[n].index < within; ++n) f = k.steps[n].value;
+        return f;
+      });
+      if (qMid <= xi) {
+        lo = mid;
+        qLo = qMid;
+      } else {
+        hi = mid;
+        qHi = qMid;
+      }
     }
   }
   q = qHi - qLo;

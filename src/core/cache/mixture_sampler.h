@@ -32,7 +32,7 @@ class ConnectionMixture {
   double cdf(size_t j) const {
     if (j == 0) return 0.0;
     if (j >= pool_) return 1.0;
-    return combine(j, [&](int i) { return rows_[i][j - 1]; });
+    return combine(j, [&](int i) { return table_->stored(rows_[i], j); });
   }
 
  private:
@@ -55,8 +55,8 @@ class ConnectionMixture {
   mutable uint64_t blockKnown_[MemoBlocks / 64] = {};
   double blockCdf(size_t b) const;
 
-  const uint16_t* rows_[MaxNeighbours];
-  const uint16_t* coarse_[MaxNeighbours];
+  const CdfTable* table_;
+  size_t rows_[MaxNeighbours];
   double scaledWeights_[MaxNeighbours];
   int k_ = 0;
   double uniformPerIndex_ = 0.0;

@@ -81,6 +81,7 @@ CdfTable randomTable(size_t rows, size_t pool, uint64_t seed, double zeroShare) 
     for (float& x : w) x = rng.nextFloat() < zeroShare ? 0.f : std::pow(rng.nextFloat(), 4.f) * 10.f;
     t.setRow(r, w.data());
   }
+  t.seal();
   return t;
 }
 
@@ -128,6 +129,7 @@ TEST(ConnectionMixture, RecordsWithDisjointSupportsAndNoUniformShare) {
   for (int j = 50; j < 100; j += 2) b[size_t(j)] = 100.f - float(j);
   t.setRow(0, a.data());
   t.setRow(1, b.data());
+  t.seal();
   expectSamplesQ(t, {0, 1}, {0.5, 0.5}, 0.0);
   const ConnectionMixture mix(t, std::vector<size_t>{0, 1}.data(), std::vector<double>{0.5, 0.5}.data(), 2, 0.0);
   double firstHalf = 0;
@@ -141,6 +143,7 @@ TEST(ConnectionMixture, EmptyRecordsAndNoRecordsAreUniform) {
   t.reset(3, 64);
   std::vector<float> zero(64, 0.f);
   t.setRow(1, zero.data());  // saw nothing
+  t.seal();
   EXPECT_TRUE(t.isEmpty(1));
   expectSamplesQ(t, {1}, {1.0}, 0.2);
   const ConnectionMixture none(t, nullptr, nullptr, 0, 0.0);
@@ -152,6 +155,7 @@ TEST(ConnectionMixture, ASingleVertexPoolIsAlwaysDrawn) {
   t.reset(1, 1);
   const float w = 3.f;
   t.setRow(0, &w);
+  t.seal();
   const size_t row = 0;
   const double weight = 1.0;
   const ConnectionMixture mix(t, &row, &weight, 1, 0.25);
