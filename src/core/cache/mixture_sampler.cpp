@@ -31,11 +31,15 @@ double ConnectionMixture::blockCdf(size_t b) const {
   return qb;
 }
 
-size_t ConnectionMixture::sample(double xi, double& q) const {
-  // Invariant: Q(lo) <= xi < Q(hi). First between block boundaries b * BlockSize (read from the
-  // coarse rows), then inside the one block (read from the full rows).
+// The search's state between its two halves: Q(lo) <= xi < Q(hi), lo and hi within one block.
+struct ConnectionMixture::Bracket {
+  size_t lo, hi;
+  double qLo, qHi;
+};
+
+ConnectionMixture::Bracket ConnectionMixture::findBlock(double xi) const {
+  // Between block boundaries b * BlockSize, from the rows' heads (and the memo).
   constexpr size_t B = CdfTable::BlockSize;
-  size_t lo = 0, hi = pool_;
   double qLo = 0.0, qHi = 1.0;
   size_t bLo = 0, bHi = (pool_ + B - 1) / B;
   while (bHi - bLo > 1) {
@@ -49,15 +53,24 @@ size_t ConnectionMixture::sample(double xi, double& q) const {
       qHi = qb;
     }
   }
-  lo = bLo * B;
-  hi = std::min(bHi * B, pool_);
-  if (hi - lo > 1) {
-    // Inside block bLo each record's F is its value at the block's start until its next step.
+  return {bLo * B, std::min(bHi * B, pool_), qLo, qHi};
+}
+
+void ConnectionMixture::prefetchBlock(const Bracket& br) const {
+  if (br.hi - br.lo <= 1) return;
+  for (int i = 0; i < k_; ++i) __builtin_prefetch(table_->block(rows_[i], br.lo / CdfTable::BlockSize).steps);
+}
+
+size_t ConnectionMixture::searchBlock(double xi, Bracket br, double& q) const {
+  constexpr size_t B = CdfTable::BlockSize;
+  if (br.hi - br.lo > 1) {
+    // Inside the block each record's F is its value at the block's start until its next step.
+    const size_t b = br.lo / B;
     CdfTable::Block blocks[MaxNeighbours];
-    for (int i = 0; i < k_; ++i) blocks[i] = table_->block(rows_[i], bLo);
-    while (hi - lo > 1) {
-      const size_t mid = lo + (hi - lo) / 2;
-      const size_t within = mid - bLo * B;
+    for (int i = 0; i < k_; ++i) blocks[i] = table_->block(rows_[i], b);
+    while (br.hi - br.lo > 1) {
+      const size_t mid = br.lo + (br.hi - br.lo) / 2;
+      const size_t within = mid - b * B;
       const double qMid = combine(mid, [&](int i) {
         const CdfTable::Block& k = blocks[i];
         uint32_t f = k.start;
@@ -65,16 +78,32 @@ size_t ConnectionMixture::sample(double xi, double& q) const {
         return f;
       });
       if (qMid <= xi) {
-        lo = mid;
-        qLo = qMid;
+        br.lo = mid;
+        br.qLo = qMid;
       } else {
-        hi = mid;
-        qHi = qMid;
+        br.hi = mid;
+        br.qHi = qMid;
       }
     }
   }
-  q = qHi - qLo;
-  return lo;
+  q = br.qHi - br.qLo;
+  return br.lo;
+}
+
+size_t ConnectionMixture::sample(double xi, double& q) const { return searchBlock(xi, findBlock(xi), q); }
+
+void ConnectionMixture::sample(const double* xi, int n, size_t* index, double* q) const {
+  // All blocks first, then the searches inside them: the rows' steps of every draw are fetched
+  // from memory at once instead of one draw's after the other's.
+  Bracket br[MaxBatch];
+  for (int first = 0; first < n; first += MaxBatch) {
+    const int m = std::min(MaxBatch, n - first);
+    for (int d = 0; d < m; ++d) {
+      br[d] = findBlock(xi[first + d]);
+      prefetchBlock(br[d]);
+    }
+    for (int d = 0; d < m; ++d) index[first + d] = searchBlock(xi[first + d], br[d], q[first + d]);
+  }
 }
 
 }  // namespace cache

@@ -26,6 +26,8 @@ class ConnectionMixture {
 
   // The index j with Q(j) <= xi < Q(j + 1), for xi in [0, 1); `q` receives q(j).
   size_t sample(double xi, double& q) const;
+  // The same for n draws at once (index[d] and q[d] for xi[d]): the same results as n calls.
+  void sample(const double* xi, int n, size_t* index, double* q) const;
   // q(j) of any pool index.
   double pmf(size_t j) const { return cdf(j + 1) - cdf(j); }
   // Q(j), j = 0 .. P: Q(0) = 0, Q(P) = 1 exactly.
@@ -54,6 +56,11 @@ class ConnectionMixture {
   mutable double blockQ_[MemoBlocks];
   mutable uint64_t blockKnown_[MemoBlocks / 64] = {};
   double blockCdf(size_t b) const;
+  struct Bracket;
+  Bracket findBlock(double xi) const;
+  void prefetchBlock(const Bracket& br) const;
+  size_t searchBlock(double xi, Bracket br, double& q) const;
+  static constexpr int MaxBatch = 16;
 
   const CdfTable* table_;
   size_t rows_[MaxNeighbours];

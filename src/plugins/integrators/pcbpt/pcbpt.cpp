@@ -180,12 +180,16 @@ class ProbabilisticConnections final : public Integrator {
       const cache::ConnectionMixture q = cache_.mixtureAt(C.p(), rows, weights);
       for (int first = 0; first < connections_; first += ConnectionChunk) {
         const int chunk = std::min(ConnectionChunk, connections_ - first);
+        // 48 random bits a draw: the search resolves probabilities far below one float's 2^-24.
+        double xi[ConnectionChunk], qs[ConnectionChunk];
+        size_t picked[ConnectionChunk];
+        for (int k = 0; k < chunk; ++k) xi[k] = double(sampler.next1D()) + double(sampler.next1D()) * 0x1p-24;
+        q.sample(xi, chunk, picked, qs);
         int n = 0;
         for (int k = 0; k < chunk; ++k) {
-          // 48 random bits: the search resolves probabilities far below one float's 2^-24.
-          const double xi = double(sampler.next1D()) + double(sampler.next1D()) * 0x1p-24;
           Draw& d = draws[n];
-          const cache::PoolVertex& v = pool.vertex(q.sample(xi, d.q));
+          d.q = qs[k];
+          const cache::PoolVertex& v = pool.vertex(picked[k]);
           d.s = int(v.s);
           d.y = pool.path(v.path);
           if (d.s + t - 1 > maxLength || !bidir::prepareConnection(d.y, d.s, paths.z, t, d.c)) continue;
