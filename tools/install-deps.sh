@@ -6,6 +6,7 @@ packages=(
   libembree-dev libopenexr-dev libglm-dev libnanoflann-dev libpugixml-dev libtbb-dev
   libtinyobjloader-dev libstb-dev zlib1g-dev libboost-dev libboost-program-options-dev libboost-math-dev
   libgtest-dev libbenchmark-dev
+  python3 python3-numpy python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -57,6 +57,7 @@ int renderScene(const std::string& path, const app::Options& o) {
   XmlNodePtr root = parseSceneFile(path, o.defines);
   app::overrideIntegrator(*root, o.integrator);
   if (o.strategies) app::setIntegratorSwitch(*root, "strategies");
+  if (o.inner) app::setIntegratorSwitch(*root, "inner");
   const std::vector<LoadError> missing = missingPlugins(*root);
   if (!missing.empty()) {
     for (const auto& e : missing) std::cerr << e.describe() << "\n";
@@ -104,6 +105,12 @@ int renderScene(const std::string& path, const app::Options& o) {
   ro.onIntermediate = [&](const Image& img, uint32_t passes, double seconds) {
     writeEXR(exrPath, img, metadata(passes, seconds, nullptr));
     writePNG(pngPath, img);
+  };
+  ro.checkpoints = o.checkpoints;
+  ro.onCheckpoint = [&](const Image& img, uint32_t passes, double seconds, size_t i) {
+    std::ostringstream name;
+    name << fs::path(exrPath).replace_extension("").string() << "-t" << o.checkpoints[i] << ".exr";
+    writeEXR(name.str(), img, metadata(passes, seconds, nullptr));
   };
   if (!o.quiet) std::cerr << "Rendering " << path << " with " << scene->integrator().toString() << "\n";
   RenderResult r = render(*scene, ro);

@@ -1,6 +1,9 @@
 #include "options.h"
 #include <boost/program_options.hpp>
 #include <iostream>
+#include <sstream>
+#include <cmath>
+#include <cstdlib>
 
 namespace po = boost::program_options;
 
@@ -17,6 +20,7 @@ int parseOptions(int argc, char** argv, Options& o) {
   po::options_description desc("Options");
   std::vector<std::string> defines;
   double timeLimit = 0.0, writeInterval = 0.0;
+  std::string checkpoints;
   int64_t spp = -1;
   int64_t seed = -1;
   desc.add_options()
@@ -26,6 +30,8 @@ int parseOptions(int argc, char** argv, Options& o) {
       ("threads,p", po::value<int>(&o.threads), "number of render threads (default: all cores)")
       ("define,D", po::value<std::vector<std::string>>(&defines), "set a scene parameter: -D name=value (repeatable)")
       ("integrator,i", po::value<std::string>(&o.integrator), "replace the scene's integrator (path, bdpt, pcbpt, ...); its parameters come from the scene or -D")
+      ("inner", "render only the inner paths, s >= 2 and t >= 2 (bdpt, pcbpt: sets their 'inner' parameter)")
+      ("checkpoints", po::value<std::string>(&checkpoints), "also write the image as it is after the first pass to end past each of these seconds, e.g. 5,10,20, as <output>-t<sec>.exr")
       ("strategies", "also write the integrator's per-(s,t) strategy images beside the output (bdpt: sets its 'strategies' parameter)")
       ("spp", po::value<int64_t>(&spp), "samples per pixel (overrides the sampler's sampleCount)")
       ("seed", po::value<int64_t>(&seed), "random seed (default: the sampler's seed, 0)")
@@ -68,6 +74,26 @@ int parseOptions(int argc, char** argv, Options& o) {
   o.pluginDocs = vm.count("plugin-docs") > 0;
   o.checkOnly = vm.count("check") > 0;
   o.strategies = vm.count("strategies") > 0;
+  o.inner = vm.count("inner") > 0;
+  if (vm.count("checkpoints")) {
+    std::stringstream list(checkpoints);
+    std::string item;
+    while (std::getline(list, item, ',')) {
+      char* end = nullptr;
+      const double t = std::strtod(item.c_str(), &end);
+      if (item.empty() || *end != '\0' || !(t > 0.0) || !std::isfinite(t) ||
+          (!o.checkpoints.empty() && !(t > o.checkpoints.back()))) {
+        std::cerr << "lightpath: --checkpoints needs increasing positive seconds separated by commas, got \""
+                  << checkpoints << "\"\n";
+        return 2;
+      }
+      o.checkpoints.push_back(t);
+    }
+    if (o.checkpoints.empty()) {
+      std::cerr << "lightpath: --checkpoints needs at least one number of seconds\n";
+      return 2;
+    }
+  }
   for (const std::string& d : defines) {
     const size_t eq = d.find('=');
     if (eq == std::string::npos || eq == 0) {

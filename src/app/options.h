@@ -26,6 +26,8 @@ struct Options {
   bool pluginDocs = false;                  // --plugin-docs
   bool checkOnly = false;                   // --check: load the scene, report, render nothing
   bool strategies = false;                  // --strategies: the integrator's per-strategy images
+  bool inner = false;                       // --inner: only paths with s >= 2 and t >= 2 (bdpt, pcbpt)
+  std::vector<double> checkpoints;          // --checkpoints: seconds at which to keep a copy
 };
 
 // Parses argv. Returns an exit code >= 0 when the program should stop (help, version, or a

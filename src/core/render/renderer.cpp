@@ -89,6 +89,7 @@ RenderResult render(Scene& scene, const RenderOptions& options) {
   integrator.preprocess(scene, prototype);
   RenderResult result;
   double lastWrite = 0.0;
+  size_t nextCheckpoint = 0;
   uint32_t pass = 0;
   for (; unlimited || pass < spp; ++pass) {
     if (interruptRequested()) {
@@ -115,6 +116,14 @@ RenderResult render(Scene& scene, const RenderOptions& options) {
       t.splats.clear();
     }
     progress.update(double(pass + 1), elapsed());
+    if (nextCheckpoint < options.checkpoints.size() && options.onCheckpoint &&
+        elapsed() >= options.checkpoints[nextCheckpoint]) {
+      const double now = elapsed();
+      prototype.setSampleCount(int(pass + 1));
+      const Image image = develop(film, tiles, pass + 1);
+      for (; nextCheckpoint < options.checkpoints.size() && now >= options.checkpoints[nextCheckpoint]; ++nextCheckpoint)
+        options.onCheckpoint(image, pass + 1, now, nextCheckpoint);
+    }
     if (options.writeInterval > 0.0 && options.onIntermediate && elapsed() - lastWrite >= options.writeInterval) {
       lastWrite = elapsed();
       prototype.setSampleCount(int(pass + 1));

@@ -11,6 +11,7 @@
 #include "core/stats.h"
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace lp {
 
@@ -25,6 +26,11 @@ struct RenderOptions {
   double writeInterval = 0.0;  // seconds between onIntermediate calls; 0 = never
   // Gets each intermediate image; meanwhile the sampler's sampleCount is `passes`.
   std::function<void(const Image&, uint32_t passes, double seconds)> onIntermediate;
+  // Increasing seconds: after the first pass to end at or past checkpoints[i], onCheckpoint
+  // gets the image as it is then (an error-versus-time curve from one render); a pass that
+  // crosses several checkpoints gives each of them the same image.
+  std::vector<double> checkpoints;
+  std::function<void(const Image&, uint32_t passes, double seconds, size_t checkpoint)> onCheckpoint;
 };
 
 struct RenderResult {

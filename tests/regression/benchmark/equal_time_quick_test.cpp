@@ -1,0 +1,80 @@
+// tools/bench/equal_time.py --quick, as CI runs it: it exits 0, writes table.md, errors.csv and
+// each scene's plot and image sheet, and every error it reports is finite and positive (the
+// reference estimate where the scene has a reference and the mode is all paths, the two-render
+// estimate everywhere), with a positive time and sample count. No timing is asserted.
+#include "common/paths.h"
+#include "common/scratch.h"
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace {
+
+std::vector<std::map<std::string, std::string>> readCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    std::map<std::string, std::string> row;
+    for (size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+bool finitePositive(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  return !text.empty() && *end == '\0' && std::isfinite(v) && v > 0.0;
+}
+
+TEST(EqualTimeBenchmark, QuickRunWritesItsFilesWithFinitePositiveErrors) {
+  LP_REQUIRE_SHARED();
+  const lptest::ScratchDir out("equal-time");
+  const std::string cmd = "/usr/bin/python3 " + lptest::sourceDir() + "/tools/bench/equal_time.py --quick --build " +
+                          lptest::binaryDir() + " --shared " + lptest::sharedDir() + " --out " + out.path.string() +
+                          " > " + out.file("log.txt") + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream log(out.file("log.txt"));
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(status, 0) << text;
+
+  for (const char* scene : {"veach-ajar", "cornell-box"}) {
+    for (const std::string suffix : {"-error-vs-time.png", "-sheet.png"})
+      EXPECT_TRUE(std::filesystem::file_size(out.file(scene + suffix)) > 1000) << scene << suffix;
+  }
+  std::ifstream table(out.file("table.md"));
+  const std::string md((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("| veach-ajar |"), std::string::npos) << md;
+  EXPECT_NE(md.find("E_B/E_P"), std::string::npos);
+
+  const auto rows = readCsv(out.file("errors.csv"));
+  // 2 scenes x (3 integrators all + 2 inner) x (3 checkpoints + the budget).
+  ASSERT_EQ(rows.size(), 2u * 5u * 4u);
+  for (const auto& r : rows) {
+    const std::string where = r.at("scene") + " " + r.at("mode") + " " + r.at("integrator") + " " + r.at("budget_s");
+    EXPECT_TRUE(finitePositive(r.at("nrmse_pair"))) << where << ": " << r.at("nrmse_pair");
+    EXPECT_TRUE(finitePositive(r.at("relmse_pair"))) << where;
+    EXPECT_TRUE(finitePositive(r.at("seconds"))) << where;
+    EXPECT_TRUE(finitePositive(r.at("spp"))) << where;
+    if (r.at("mode") == "all") {  // both quick scenes have references
+      EXPECT_TRUE(finitePositive(r.at("nrmse_ref"))) << where << ": " << r.at("nrmse_ref");
+      EXPECT_TRUE(finitePositive(r.at("relmse_ref"))) << where;
+    }
+  }
+}
+
+}  // namespace

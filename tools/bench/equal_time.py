@@ -1,0 +1,389 @@
+#!/usr/bin/python3
+"""Equal-time benchmark: the thesis's Table 5.1 (Popov et al. 2015 as re-implemented in the
+thesis of ../shared/seed, chapter 5) re-measured with lightpath, with error-versus-time curves.
+
+For each scene and each integrator (bdpt, pcbpt, and path for reference) it renders for the same
+wall-clock budget (--time-limit; scene loading is not counted), once with all paths and once with
+inner paths only (--inner: s >= 2 and t >= 2; path has none), with two independent seeds, the
+integrators in turn so that the machine's speed drifts hit all alike. Each render also keeps its
+image at intermediate times (--checkpoints), which give the error-versus-time curves.
+
+Error: normalised RMSE, sqrt(mean over pixels and channels of (I - R)^2) / mean(R), measured two
+ways (docs/benchmark.md):
+  - against the shared reference where one exists, less the reference's own noise estimated from
+    its two halves A, B: var_ref = mean((A - B)^2) / 4;
+  - from the two independent renders a, b alone: MSE = mean((a - b)^2) / 2 (an unbiased
+    integrator's MSE is its variance; the bias tests show ours are unbiased). This is the only
+    estimate for inner-path images, which no independent renderer makes.
+and, as a second column, pbrt-v4's relative MSE, mean((I - R)^2 / (R^2 + 0.01)).
+
+  tools/bench/equal_time.py [--time 45] [--scenes veach-ajar,living-room-2-slit,...] [--quick]
+                            [--out docs/results] [--build build] [--shared ../shared] [--threads N]
+
+Writes to --out: table.md (Table 5.1 laid out as the thesis's, beside its numbers), errors.csv
+(every checkpoint), <scene>-error-vs-time.png and <scene>-sheet.png. --quick: short budgets and
+two scenes, at most about 5 minutes on 2 cores (what CI runs).
+"""
+import argparse
+import csv
+import datetime
+import math
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+
+# name: (bench file under scenes/, reference key in refs.tsv / refs-path.tsv or None)
+SCENES = {
+    "veach-ajar": ("veach-ajar/bench.xml", "veach-ajar"),
+    "living-room-2-slit": ("living-room-2/bench-slit.xml", None),
+    "dining-room": ("dining-room/bench.xml", "dining-room"),
+    "dining-room-arealight": ("dining-room/bench-arealight.xml", "dining-room-arealight"),
+    "living-room-2": ("living-room-2/bench.xml", "living-room-2"),
+    "cornell-box": ("cornell-box/bench.xml", "cornell-box"),
+}
+DEFAULT_SCENES = list(SCENES)
+QUICK_SCENES = ["veach-ajar", "cornell-box"]
+
+# The thesis's Table 5.1: (BDPT, PCBPT, E_B/E_P) for all paths, then for inner paths.
+THESIS = {
+    "veach-ajar": ("Veach Ajar Door", (0.073, 0.061, 1.20), (0.088, 0.040, 2.20)),
+    "living-room-2-slit": ("The White Room", (0.130, 0.022, 5.90), (0.147, 0.013, 11.31)),
+    "dining-room": ("The Dining Room", (0.022, 0.035, 0.63), (0.021, 0.011, 1.91)),
+}
+INTEGRATORS = {"all": ["bdpt", "pcbpt", "path"], "inner": ["bdpt", "pcbpt"]}
+
+
+def fail(message):
+    sys.exit("equal_time: " + message)
+
+
+def read_references(shared):
+    """key -> (reference, half A, half B) paths; refs-path.tsv supersedes refs.tsv (its README:
+    Mitsuba's bdpt is wrong on the scenes it lists)."""
+    refs = {}
+    for table in ("refs.tsv", "refs-path.tsv"):
+        path = os.path.join(shared, "references", table)
+        if not os.path.isfile(path):
+            continue
+        with open(path) as f:
+            for line in f:
+                if line.startswith("#") or not line.strip():
+                    continue
+                key, ref = line.rstrip("\n").split("\t")[:2]
+                stem = os.path.join(shared, "references", ref[:-len(".exr")])
+                refs[key] = (stem + ".exr", stem + "-halfA.exr", stem + "-halfB.exr")
+    return refs
+
+
+class Images:
+    """Reads EXRs through the project's exr2npy (numpy has no EXR reader)."""
+
+    def __init__(self, build, scratch):
+        self.tool = os.path.join(build, "exr2npy")
+        if not os.access(self.tool, os.X_OK):
+            fail("no exr2npy at %s (build the project first, or use --build)" % self.tool)
+        self.scratch = scratch
+
+    def read(self, path):
+        npy = os.path.join(self.scratch, "read.npy")
+        run = subprocess.run([self.tool, path, npy], capture_output=True, text=True)
+        if run.returncode != 0:
+            fail("cannot read %s: %s" % (path, run.stderr.strip()))
+        attributes = dict(line.split("\t", 1) for line in run.stdout.splitlines() if "\t" in line)
+        image = np.load(npy).astype(np.float64)[:, :, :3]
+        return image, attributes
+
+
+def noise_free_mse(image, ref, var_ref):
+    return float(np.mean((image - ref) ** 2) - var_ref)
+
+
+def nrmse(mse, mean):
+    return math.sqrt(max(mse, 0.0)) / mean
+
+
+def block_means(x, size=16):
+    h, w = x.shape[0] // size * size, x.shape[1] // size * size
+    return x[:h, :w].reshape(h // size, size, w // size, size).mean(axis=(1, 3)).ravel()
+
+
+def tonemap(image, exposure):
+    """sRGB preview of a linear image scaled by `exposure` (the same for every image of a sheet)."""
+    v = np.clip(image * exposure, 0.0, 1.0)
+    return np.where(v <= 0.0031308, 12.92 * v, 1.055 * np.power(v, 1 / 2.4) - 0.055)
+
+
+def machine():
+    model = platform.processor() or "unknown CPU"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return "%s, %d cores, %s" % (model, os.cpu_count() or 0, platform.platform())
+
+
+def commit():
+    try:
+        run = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+        dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True).stdout.strip()
+        return run.stdout.strip() + (" (with uncommitted changes)" if dirty else "") if run.returncode == 0 else "unknown"
+    except OSError:
+        return "unknown"
+
+
+def render(exe, scene_file, integrator, mode, seed, budget, checkpoints, threads, out):
+    cmd = [exe, "-i", integrator, "--seed", str(seed), "--time-limit", str(budget), "-z", "-q", "-o", out]
+    if checkpoints:
+        cmd += ["--checkpoints", ",".join("%g" % c for c in checkpoints)]
+    if mode == "inner":
+        cmd.append("--inner")
+    if threads:
+        cmd += ["-p", str(threads)]
+    cmd.append(scene_file)
+    run = subprocess.run(cmd, capture_output=True, text=True)
+    if run.returncode != 0:
+        fail("%s failed (exit %d):\n%s" % (" ".join(cmd), run.returncode, run.stderr[-2000:]))
+
+
+def checkpoint_file(out, t):
+    return out[:-len(".exr")] + "-t%g.exr" % t
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--time", type=float, default=45.0, help="seconds per render (default 45)")
+    ap.add_argument("--scenes", default="", help="comma-separated, from: " + ", ".join(SCENES))
+    ap.add_argument("--seeds", type=int, default=2, help="independent renders per integrator and mode (at least 2)")
+    ap.add_argument("--quick", action="store_true", help="short budgets and two scenes (CI)")
+    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "results"), help="output folder")
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"), help="build folder with lightpath and exr2npy")
+    ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"), help="the shared folder")
+    ap.add_argument("--threads", type=int, default=0, help="render threads (default: all cores)")
+    args = ap.parse_args()
+
+    budget = 3.0 if args.quick else args.time
+    scenes = args.scenes.split(",") if args.scenes else (QUICK_SCENES if args.quick else DEFAULT_SCENES)
+    unknown = [s for s in scenes if s not in SCENES]
+    if unknown:
+        fail("unknown scene %s (have: %s)" % (", ".join(unknown), ", ".join(SCENES)))
+    if args.seeds < 2:
+        fail("--seeds must be at least 2 (the two-render error estimate needs a pair)")
+    if not budget > 0:
+        fail("--time must be positive")
+    exe = os.path.join(args.build, "lightpath")
+    if not os.access(exe, os.X_OK):
+        fail("no lightpath executable at %s (use --build)" % exe)
+    refs = read_references(args.shared)
+    checkpoints = [budget / 8, budget / 4, budget / 2] if args.quick else [t for t in (5, 10, 20, 40, 80) if t < budget]
+    times = checkpoints + [budget]
+    os.makedirs(args.out, exist_ok=True)
+
+    rows = []  # the CSV
+    table = {}  # (scene, mode, integrator) -> (nRMSE, relMSE, seconds, spp) at the full budget
+    checks = []  # the agreement of the two estimates
+    with tempfile.TemporaryDirectory() as scratch:
+        images = Images(args.build, scratch)
+        for scene in scenes:
+            bench, key = SCENES[scene]
+            scene_file = os.path.join(args.shared, "scenes", bench)
+            if not os.path.isfile(scene_file):
+                fail("no scene file %s" % scene_file)
+            # Render: seeds outermost, integrators innermost, so that the integrators alternate.
+            files = {}
+            for seed in range(1, args.seeds + 1):
+                for mode in ("all", "inner"):
+                    for integrator in INTEGRATORS[mode]:
+                        out = os.path.join(scratch, "%s-%s-%s-%d.exr" % (scene, mode, integrator, seed))
+                        print("equal_time: %s %s %s seed %d, %g s" % (scene, mode, integrator, seed, budget), flush=True)
+                        render(exe, scene_file, integrator, mode, seed, budget, checkpoints, args.threads, out)
+                        files[(mode, integrator, seed)] = out
+            reference = None
+            if key in refs and all(os.path.isfile(p) for p in refs[key]):
+                ref, a, b = (images.read(p)[0] for p in refs[key])
+                reference = (ref, float(np.mean((a - b) ** 2)) / 4.0, np.mean((a - b) ** 2, axis=2) / 4.0)
+            sheet = {}
+            for mode in ("all", "inner"):
+                finals = {}
+                for integrator in INTEGRATORS[mode]:
+                    for seed in range(1, args.seeds + 1):
+                        finals[(integrator, seed)] = images.read(files[(mode, integrator, seed)])[0]
+                # One normaliser per scene and mode, shared by the integrators: the reference's
+                # mean, else the mean of all final renders of the mode.
+                pooled = np.mean([img for img in finals.values()], axis=0)
+                use_ref = reference is not None and mode == "all"
+                target = reference[0] if use_ref else pooled
+                mean = float(np.mean(target))
+                for integrator in INTEGRATORS[mode]:
+                    for t in times:
+                        imgs, secs, spps = [], [], []
+                        for seed in range(1, args.seeds + 1):
+                            f = files[(mode, integrator, seed)]
+                            img, attr = images.read(f if t == budget else checkpoint_file(f, t))
+                            imgs.append(img)
+                            secs.append(float(attr.get("lightpath.renderTime", "nan")))
+                            spps.append(int(attr.get("lightpath.spp", "0")))
+                        # Pair estimate from seeds 1 and 2 (and more pairs if there are seeds).
+                        pair = [float(np.mean((imgs[i] - imgs[i + 1]) ** 2)) / 2 for i in range(0, len(imgs) - 1, 2)]
+                        mse_pair = float(np.mean(pair))
+                        rel_pair = float(np.mean([np.mean((imgs[i] - imgs[i + 1]) ** 2 / 2 / (target ** 2 + 0.01))
+                                                  for i in range(0, len(imgs) - 1, 2)]))
+                        mse_ref = rel_ref = float("nan")
+                        if use_ref:
+                            ref, var_ref, var_map = reference
+                            mse_ref = float(np.mean([noise_free_mse(img, ref, var_ref) for img in imgs]))
+                            rel_ref = float(np.mean([np.mean((img - ref) ** 2 / (ref ** 2 + 0.01)) for img in imgs]) -
+                                            np.mean(var_map[:, :, None] / (ref ** 2 + 0.01)))
+                        row = {"scene": scene, "mode": mode, "integrator": integrator, "budget_s": t,
+                               "seconds": float(np.mean(secs)), "spp": float(np.mean(spps)),
+                               "nrmse_ref": nrmse(mse_ref, mean) if use_ref else float("nan"),
+                               "nrmse_pair": nrmse(mse_pair, mean), "relmse_ref": rel_ref, "relmse_pair": rel_pair}
+                        rows.append(row)
+                        if t == budget:
+                            best = row["nrmse_ref"] if use_ref else row["nrmse_pair"]
+                            table[(scene, mode, integrator)] = (best, rel_ref if use_ref else rel_pair, row["seconds"], row["spp"])
+                            sheet[(mode, integrator)] = (imgs[0], best)
+                            if use_ref:
+                                # Do the two estimates agree? Per 16x16 block, the reference estimate
+                                # less the pair estimate; its mean must be within 3 standard errors of 0.
+                                ref, var_ref, var_map = reference
+                                per_ref = np.mean([np.mean((img - ref) ** 2, axis=2) - var_map for img in imgs], axis=0)
+                                per_pair = np.mean([np.mean((imgs[i] - imgs[i + 1]) ** 2, axis=2) / 2
+                                                    for i in range(0, len(imgs) - 1, 2)], axis=0)
+                                d = block_means(per_ref - per_pair)
+                                se = float(np.std(d, ddof=1) / math.sqrt(len(d)))
+                                ok = abs(float(np.mean(d))) <= 3 * se
+                                checks.append((scene, integrator, nrmse(mse_ref, mean), nrmse(mse_pair, mean), ok))
+                if mode == "all":
+                    sheet[("all", "reference")] = (target if use_ref else pooled, None)
+                else:
+                    sheet[("inner", "reference")] = (pooled, None)
+            write_sheet(args.out, scene, sheet, budget, reference is not None)
+        write_csv(args.out, rows)
+        write_plots(args.out, scenes, rows)
+    write_table(args.out, scenes, table, checks, budget, checkpoints, args)
+    print(open(os.path.join(args.out, "table.md")).read())
+    if not all(ok for *_, ok in checks):
+        print("equal_time: the two error estimates DISAGREE for some all-path renders (see table.md)")
+
+
+def write_csv(out, rows):
+    with open(os.path.join(out, "errors.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items()})
+
+
+def write_plots(out, scenes, rows):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    for scene in scenes:
+        fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+        for ax, mode in zip(axes, ("all", "inner")):
+            for integrator in INTEGRATORS[mode]:
+                pts = [r for r in rows if r["scene"] == scene and r["mode"] == mode and r["integrator"] == integrator]
+                x = [r["seconds"] for r in pts]
+                y = [r["nrmse_ref"] if not math.isnan(r["nrmse_ref"]) else r["nrmse_pair"] for r in pts]
+                ax.loglog(x, y, "o-", label=integrator)
+            ax.set_title("%s, %s paths" % (scene, mode))
+            ax.set_xlabel("render time [s]")
+            ax.set_ylabel("nRMSE")
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend()
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "%s-error-vs-time.png" % scene), dpi=90)
+        plt.close(fig)
+
+
+def write_sheet(out, scene, sheet, budget, has_reference):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    columns = ["reference", "bdpt", "pcbpt"]
+    fig, axes = plt.subplots(2, 3, figsize=(12, 5.2))
+    for r, mode in enumerate(("all", "inner")):
+        ref = sheet[(mode, "reference")][0]
+        exposure = 0.18 / max(float(np.mean(ref)), 1e-12)  # the same exposure for every image of a row
+        for c, name in enumerate(columns):
+            ax = axes[r][c]
+            ax.axis("off")
+            img, err = sheet[(mode, name)]
+            ax.imshow(tonemap(img, exposure))
+            if name == "reference":
+                label = ("reference" if (mode == "all" and has_reference) else "mean of all renders") + ", " + mode
+            else:
+                label = "%s, %s, %g s: nRMSE %.4f" % (name, mode, budget, err)
+            ax.set_title(label, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "%s-sheet.png" % scene), dpi=90)
+    plt.close(fig)
+
+
+def write_table(out, scenes, table, checks, budget, checkpoints, args):
+    lines = ["# Equal-time benchmark (Table 5.1 re-measured)", "",
+             "- date: %s" % datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+             "- machine: %s" % machine(),
+             "- commit: %s" % commit(),
+             "- budget: %g s per render (scene loading not counted), checkpoints %s s, %d seeds per integrator and mode, "
+             "threads: %s" % (budget, ", ".join("%g" % c for c in checkpoints), args.seeds, args.threads or "all"),
+             "- settings: the bench files' (320x180 and so on, maxDepth as there); pcbpt at the thesis's M = 100, K = 10, "
+             "C = 0.04 W H, 6 neighbours, uniform share 0.25",
+             "- error: nRMSE against the reference less its own noise where one exists (all paths), else from the two "
+             "renders (inner paths; the White Room slit); docs/benchmark.md", "",
+             "| scene | BDPT | PCBPT | E_B/E_P | BDPT inner | PCBPT inner | E_B/E_P inner | thesis E_B/E_P | thesis inner "
+             "| spp bdpt / pcbpt / path | path |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    ratios_all, ratios_inner = [], []
+    for scene in scenes:
+        b, p = table[(scene, "all", "bdpt")], table[(scene, "all", "pcbpt")]
+        bi, pi = table[(scene, "inner", "bdpt")], table[(scene, "inner", "pcbpt")]
+        pa = table[(scene, "all", "path")]
+        thesis = THESIS.get(scene)
+        if thesis:
+            ratios_all.append(b[0] / p[0])
+            ratios_inner.append(bi[0] / pi[0])
+        lines.append("| %s | %.4f | %.4f | %.2f | %.4f | %.4f | %.2f | %s | %s | %d / %d / %d | %.4f |" % (
+            scene, b[0], p[0], b[0] / p[0], bi[0], pi[0], bi[0] / pi[0],
+            "%.2f" % thesis[1][2] if thesis else "-", "%.2f" % thesis[2][2] if thesis else "-",
+            b[3], p[3], pa[3], pa[0]))
+    if ratios_all:
+        lines.append("| average of the thesis's scenes here | | | %.2f | | | %.2f | %s | %s | | |" % (
+            sum(ratios_all) / len(ratios_all), sum(ratios_inner) / len(ratios_inner),
+            "2.60" if len(ratios_all) == 3 else "-", "5.14" if len(ratios_all) == 3 else "-"))
+    lines += ["", "The thesis's Table 5.1 (nRMSE; its own equal-time renders in Mitsuba 0.6):", "",
+              "| scene | BDPT | PCBPT | E_B/E_P | BDPT inner | PCBPT inner | E_B/E_P inner |", "|---|---|---|---|---|---|---|"]
+    for scene, (name, a, i) in THESIS.items():
+        lines.append("| %s (%s) | %.3f | %.3f | %.2f | %.3f | %.3f | %.2f |" % (name, scene, *a, *i))
+    lines.append("| Average | 0.075 | 0.040 | 2.60 | 0.085 | 0.021 | 5.14 |")
+    lines += ["", "relMSE (pbrt-v4's, mean((I - R)^2 / (R^2 + 0.01))), at the budget:", "",
+              "| scene | bdpt | pcbpt | path | bdpt inner | pcbpt inner |", "|---|---|---|---|---|---|"]
+    for scene in scenes:
+        lines.append("| %s | %.3g | %.3g | %.3g | %.3g | %.3g |" % (scene, table[(scene, "all", "bdpt")][1],
+                     table[(scene, "all", "pcbpt")][1], table[(scene, "all", "path")][1],
+                     table[(scene, "inner", "bdpt")][1], table[(scene, "inner", "pcbpt")][1]))
+    if checks:
+        lines += ["", "The two error estimates of the all-path renders (against the reference, and from the two renders "
+                  "alone), nRMSE; 'agree' when their difference is within three standard errors (over 16x16 blocks):", "",
+                  "| scene | integrator | against the reference | from the pair | |", "|---|---|---|---|---|"]
+        for scene, integrator, r, p, ok in checks:
+            lines.append("| %s | %s | %.4f | %.4f | %s |" % (scene, integrator, r, p, "agree" if ok else "DISAGREE"))
+    lines += ["", "Error-versus-time curves: <scene>-error-vs-time.png and errors.csv; images: <scene>-sheet.png."]
+    with open(os.path.join(out, "table.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
