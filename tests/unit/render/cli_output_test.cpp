@@ -168,3 +168,44 @@ TEST_F(LightpathOutput, WriteIntervalWritesAReadableImageDuringTheRender) {
 }
 
 }  // namespace
+
+namespace {
+
+// --checkpoints keeps, beside the output, the image as it was after the first pass to end past
+// each time: each one is exactly a --spp render of its own pass count, and passes never fewer
+// than the earlier checkpoint's. Bad lists are usage errors.
+TEST_F(LightpathOutput, CheckpointsKeepTheImageOfThePassThatEndedPastEachTime) {
+  const std::string timed = (dir_ / "ck.exr").string(), fixed = (dir_ / "fixed.exr").string();
+  ASSERT_EQ(run("-q --time-limit 0.6 --checkpoints 0.1,0.3 --seed 9 -o " + timed + " " + scene_), 0) << err_;
+  long long previous = 1;
+  for (const char* name : {"ck-t0.1.exr", "ck-t0.3.exr"}) {
+    const std::string file = (dir_ / name).string();
+    ASSERT_TRUE(fs::exists(file)) << name;
+    const lp::ImageMetadata md = lp::readEXRMetadata(file);
+    const long long spp = std::stoll(lookup(md, "lightpath.spp"));
+    EXPECT_GE(spp, previous) << name;
+    EXPECT_LE(spp, std::stoll(lookup(lp::readEXRMetadata(timed), "lightpath.spp"))) << name;
+    previous = spp;
+    ASSERT_EQ(run("-q --spp " + std::to_string(spp) + " --seed 9 -o " + fixed + " " + scene_), 0) << err_;
+    const lp::Image a = lp::readImage(file), b = lp::readImage(fixed);
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    size_t differing = 0;
+    for (size_t i = 0; i < a.pixels.size(); ++i) differing += a.pixels[i] != b.pixels[i];
+    EXPECT_EQ(differing, 0u) << name;
+  }
+  for (const char* bad : {"0.3,0.1", "0.1,x", "-1", ""}) {
+    EXPECT_EQ(run(std::string("-q --spp 1 --checkpoints '") + bad + "' -o " + timed + " " + scene_), 2) << bad;
+    EXPECT_NE(err_.find("--checkpoints"), std::string::npos) << err_;
+  }
+}
+
+// --inner sets the integrator's `inner` parameter, as the header records.
+TEST_F(LightpathOutput, InnerSetsTheIntegratorsInnerParameter) {
+  const std::string exr = (dir_ / "inner.exr").string();
+  ASSERT_EQ(run("-q -i bdpt --inner --spp 1 -o " + exr + " " + scene_), 0) << err_;
+  EXPECT_EQ(lookup(lp::readEXRMetadata(exr), "lightpath.integrator.inner"), "true");
+  ASSERT_EQ(run("-q -i bdpt --spp 1 -o " + exr + " " + scene_), 0) << err_;
+  EXPECT_EQ(lookup(lp::readEXRMetadata(exr), "lightpath.integrator.inner"), "false");
+}
+
+}  // namespace
