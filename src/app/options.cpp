@@ -31,7 +31,7 @@ int parseOptions(int argc, char** argv, Options& o) {
       ("define,D", po::value<std::vector<std::string>>(&defines), "set a scene parameter: -D name=value (repeatable)")
       ("integrator,i", po::value<std::string>(&o.integrator), "replace the scene's integrator (path, bdpt, pcbpt, ...); its parameters come from the scene or -D")
       ("inner", "render only the inner paths, s >= 2 and t >= 2 (bdpt, pcbpt: sets their 'inner' parameter)")
-      ("checkpoints", po::value<std::string>(&checkpoints), "also write the image as it is after the first pass to end past each of these seconds, e.g. 5,10,20, as <output>-t<sec>.exr")
+      ("checkpoints", po::value<std::string>(&checkpoints), "also write the image as it is after the first pass to end past each of these seconds, e.g. 5,10,20, as <output without .exr>-t<sec>.exr")
       ("strategies", "also write the integrator's per-(s,t) strategy images beside the output (bdpt: sets its 'strategies' parameter)")
       ("spp", po::value<int64_t>(&spp), "samples per pixel (overrides the sampler's sampleCount)")
       ("seed", po::value<int64_t>(&seed), "random seed (default: the sampler's seed, 0)")
@@ -89,8 +89,9 @@ int parseOptions(int argc, char** argv, Options& o) {
       }
       o.checkpoints.push_back(t);
     }
-    if (o.checkpoints.empty()) {
-      std::cerr << "lightpath: --checkpoints needs at least one number of seconds\n";
+    if (o.checkpoints.empty() || checkpoints.back() == ',') {
+      std::cerr << "lightpath: --checkpoints needs increasing positive seconds separated by commas, got \""
+                << checkpoints << "\"\n";
       return 2;
     }
   }

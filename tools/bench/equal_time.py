@@ -106,7 +106,13 @@ def noise_free_mse(image, ref, var_ref):
 
 
 def nrmse(mse, mean):
-    return math.sqrt(max(mse, 0.0)) / mean
+    """NaN when the noise-corrected MSE is not positive: the error is below what the
+    reference's own noise lets us measure."""
+    return math.sqrt(mse) / mean if mse > 0 else float("nan")
+
+
+def ratio(a, b):
+    return a / b if b > 0 and not math.isnan(a) else float("nan")
 
 
 def block_means(x, size=16):
@@ -163,7 +169,9 @@ def checkpoint_file(out, t):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--time", type=float, default=45.0, help="seconds per render (default 45)")
+    ap.add_argument("--time", type=float, default=None, help="seconds per render (default 45; 3 with --quick)")
+    ap.add_argument("--renders", default="", help="keep the renders in this folder (default: a temporary one)")
+    ap.add_argument("--reuse", action="store_true", help="with --renders: use the renders already there, render only what is missing")
     ap.add_argument("--scenes", default="", help="comma-separated, from: " + ", ".join(SCENES))
     ap.add_argument("--seeds", type=int, default=2, help="independent renders per integrator and mode (at least 2)")
     ap.add_argument("--quick", action="store_true", help="short budgets and two scenes (CI)")
@@ -172,8 +180,14 @@ def main():
     ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"), help="the shared folder")
     ap.add_argument("--threads", type=int, default=0, help="render threads (default: all cores)")
     args = ap.parse_args()
+    measured = commit()  # before anything is written into --out (which may be in the repository)
+    started = datetime.datetime.now()
+    try:
+        import matplotlib  # noqa: F401 -- needed for the plots; fail before hours of rendering
+    except ImportError:
+        fail("needs python3-matplotlib (tools/install-deps.sh installs it)")
 
-    budget = 3.0 if args.quick else args.time
+    budget = args.time if args.time is not None else (3.0 if args.quick else 45.0)
     scenes = args.scenes.split(",") if args.scenes else (QUICK_SCENES if args.quick else DEFAULT_SCENES)
     unknown = [s for s in scenes if s not in SCENES]
     if unknown:
@@ -186,7 +200,7 @@ def main():
     if not os.access(exe, os.X_OK):
         fail("no lightpath executable at %s (use --build)" % exe)
     refs = read_references(args.shared)
-    checkpoints = [budget / 8, budget / 4, budget / 2] if args.quick else [t for t in (5, 10, 20, 40, 80) if t < budget]
+    checkpoints = [t for t in (5, 10, 20, 40, 80) if t < budget] if budget > 10 else [budget / 8, budget / 4, budget / 2]
     times = checkpoints + [budget]
     os.makedirs(args.out, exist_ok=True)
 
@@ -195,6 +209,9 @@ def main():
     checks = []  # the agreement of the two estimates
     with tempfile.TemporaryDirectory() as scratch:
         images = Images(args.build, scratch)
+        render_dir = args.renders or scratch
+        os.makedirs(render_dir, exist_ok=True)
+        stats = {}  # scene -> the statistics of pcbpt's first all-path render (time split)
         for scene in scenes:
             bench, key = SCENES[scene]
             scene_file = os.path.join(args.shared, "scenes", bench)
@@ -205,23 +222,29 @@ def main():
             for seed in range(1, args.seeds + 1):
                 for mode in ("all", "inner"):
                     for integrator in INTEGRATORS[mode]:
-                        out = os.path.join(scratch, "%s-%s-%s-%d.exr" % (scene, mode, integrator, seed))
-                        print("equal_time: %s %s %s seed %d, %g s" % (scene, mode, integrator, seed, budget), flush=True)
-                        render(exe, scene_file, integrator, mode, seed, budget, checkpoints, args.threads, out)
+                        out = os.path.join(render_dir, "%s-%s-%s-%d.exr" % (scene, mode, integrator, seed))
+                        done = args.reuse and os.path.isfile(out) and all(
+                            os.path.isfile(checkpoint_file(out, t)) for t in checkpoints)
+                        if not done:
+                            print("equal_time: %s %s %s seed %d, %g s" % (scene, mode, integrator, seed, budget), flush=True)
+                            render(exe, scene_file, integrator, mode, seed, budget, checkpoints, args.threads, out)
                         files[(mode, integrator, seed)] = out
             reference = None
             if key in refs and all(os.path.isfile(p) for p in refs[key]):
                 ref, a, b = (images.read(p)[0] for p in refs[key])
-                reference = (ref, float(np.mean((a - b) ** 2)) / 4.0, np.mean((a - b) ** 2, axis=2) / 4.0)
+                reference = (ref, float(np.mean((a - b) ** 2)) / 4.0, (a - b) ** 2 / 4.0)
             sheet = {}
             for mode in ("all", "inner"):
                 finals = {}
                 for integrator in INTEGRATORS[mode]:
                     for seed in range(1, args.seeds + 1):
-                        finals[(integrator, seed)] = images.read(files[(mode, integrator, seed)])[0]
+                        finals[(integrator, seed)], attr = images.read(files[(mode, integrator, seed)])
+                        if mode == "all" and integrator == "pcbpt" and seed == 1:
+                            stats[scene] = attr
                 # One normaliser per scene and mode, shared by the integrators: the reference's
-                # mean, else the mean of all final renders of the mode.
-                pooled = np.mean([img for img in finals.values()], axis=0)
+                # mean, else the mean of the mode's final bdpt and pcbpt renders (path's fireflies
+                # would move it).
+                pooled = np.mean([img for (name, _), img in finals.items() if name != "path"], axis=0)
                 use_ref = reference is not None and mode == "all"
                 target = reference[0] if use_ref else pooled
                 mean = float(np.mean(target))
@@ -244,7 +267,7 @@ def main():
                             ref, var_ref, var_map = reference
                             mse_ref = float(np.mean([noise_free_mse(img, ref, var_ref) for img in imgs]))
                             rel_ref = float(np.mean([np.mean((img - ref) ** 2 / (ref ** 2 + 0.01)) for img in imgs]) -
-                                            np.mean(var_map[:, :, None] / (ref ** 2 + 0.01)))
+                                            np.mean(var_map / (ref ** 2 + 0.01)))
                         row = {"scene": scene, "mode": mode, "integrator": integrator, "budget_s": t,
                                "seconds": float(np.mean(secs)), "spp": float(np.mean(spps)),
                                "nrmse_ref": nrmse(mse_ref, mean) if use_ref else float("nan"),
@@ -258,7 +281,7 @@ def main():
                                 # Do the two estimates agree? Per 16x16 block, the reference estimate
                                 # less the pair estimate; its mean must be within 3 standard errors of 0.
                                 ref, var_ref, var_map = reference
-                                per_ref = np.mean([np.mean((img - ref) ** 2, axis=2) - var_map for img in imgs], axis=0)
+                                per_ref = np.mean([np.mean((img - ref) ** 2 - var_map, axis=2) for img in imgs], axis=0)
                                 per_pair = np.mean([np.mean((imgs[i] - imgs[i + 1]) ** 2, axis=2) / 2
                                                     for i in range(0, len(imgs) - 1, 2)], axis=0)
                                 d = block_means(per_ref - per_pair)
@@ -272,7 +295,8 @@ def main():
             write_sheet(args.out, scene, sheet, budget, reference is not None)
         write_csv(args.out, rows)
         write_plots(args.out, scenes, rows)
-    write_table(args.out, scenes, table, checks, budget, checkpoints, args)
+    wall = (datetime.datetime.now() - started).total_seconds()
+    write_table(args.out, scenes, table, checks, budget, checkpoints, args, measured, stats, wall)
     print(open(os.path.join(args.out, "table.md")).read())
     if not all(ok for *_, ok in checks):
         print("equal_time: the two error estimates DISAGREE for some all-path renders (see table.md)")
@@ -332,37 +356,58 @@ def write_sheet(out, scene, sheet, budget, has_reference):
     plt.close(fig)
 
 
-def write_table(out, scenes, table, checks, budget, checkpoints, args):
+def write_table(out, scenes, table, checks, budget, checkpoints, args, measured, stats, wall):
     lines = ["# Equal-time benchmark (Table 5.1 re-measured)", "",
              "- date: %s" % datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
              "- machine: %s" % machine(),
-             "- commit: %s" % commit(),
+             "- commit: %s" % measured,
+             "- the whole run took %.1f min (renders, scene loads and this analysis)" % (wall / 60),
              "- budget: %g s per render (scene loading not counted), checkpoints %s s, %d seeds per integrator and mode, "
              "threads: %s" % (budget, ", ".join("%g" % c for c in checkpoints), args.seeds, args.threads or "all"),
-             "- settings: the bench files' (320x180 and so on, maxDepth as there); pcbpt at the thesis's M = 100, K = 10, "
-             "C = 0.04 W H, 6 neighbours, uniform share 0.25",
+             "- settings: the bench files' (resolution, maxDepth); pcbpt as its EXR header says: %s" % (
+                 next(iter(stats.values())).get("lightpath.integrator", "?") if stats else "?"),
              "- error: nRMSE against the reference less its own noise where one exists (all paths), else from the two "
              "renders (inner paths; the White Room slit); docs/benchmark.md", "",
              "| scene | BDPT | PCBPT | E_B/E_P | BDPT inner | PCBPT inner | E_B/E_P inner | thesis E_B/E_P | thesis inner "
-             "| spp bdpt / pcbpt / path | path |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
-    ratios_all, ratios_inner = [], []
+             "| path | spp bdpt / pcbpt / path | spp inner bdpt / pcbpt |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    avg = {k: [] for k in ("b", "p", "r", "bi", "pi", "ri")}
     for scene in scenes:
         b, p = table[(scene, "all", "bdpt")], table[(scene, "all", "pcbpt")]
         bi, pi = table[(scene, "inner", "bdpt")], table[(scene, "inner", "pcbpt")]
         pa = table[(scene, "all", "path")]
         thesis = THESIS.get(scene)
         if thesis:
-            ratios_all.append(b[0] / p[0])
-            ratios_inner.append(bi[0] / pi[0])
-        lines.append("| %s | %.4f | %.4f | %.2f | %.4f | %.4f | %.2f | %s | %s | %d / %d / %d | %.4f |" % (
-            scene, b[0], p[0], b[0] / p[0], bi[0], pi[0], bi[0] / pi[0],
-            "%.2f" % thesis[1][2] if thesis else "-", "%.2f" % thesis[2][2] if thesis else "-",
-            b[3], p[3], pa[3], pa[0]))
-    if ratios_all:
-        lines.append("| average of the thesis's scenes here | | | %.2f | | | %.2f | %s | %s | | |" % (
-            sum(ratios_all) / len(ratios_all), sum(ratios_inner) / len(ratios_inner),
-            "2.60" if len(ratios_all) == 3 else "-", "5.14" if len(ratios_all) == 3 else "-"))
+            for k, v in (("b", b[0]), ("p", p[0]), ("r", ratio(b[0], p[0])), ("bi", bi[0]), ("pi", pi[0]),
+                         ("ri", ratio(bi[0], pi[0]))):
+                avg[k].append(v)
+        lines.append("| %s | %.4f | %.4f | %.2f | %.4f | %.4f | %.2f | %s | %s | %.4f | %d / %d / %d | %d / %d |" % (
+            scene, b[0], p[0], ratio(b[0], p[0]), bi[0], pi[0], ratio(bi[0], pi[0]),
+            "%.2f" % thesis[1][2] if thesis else "-", "%.2f" % thesis[2][2] if thesis else "-", pa[0],
+            b[3], p[3], pa[3], bi[3], pi[3]))
+    if avg["r"]:
+        mean = {k: sum(v) / len(v) for k, v in avg.items()}
+        full = len(avg["r"]) == 3
+        lines.append("| average of the thesis's scenes | %.4f | %.4f | %.2f | %.4f | %.4f | %.2f | %s | %s | | | |" % (
+            mean["b"], mean["p"], mean["r"], mean["bi"], mean["pi"], mean["ri"],
+            "2.60" if full else "-", "5.14" if full else "-"))
+    lines += ["", "E_B/E_P: BDPT's nRMSE over PCBPT's at equal time (above 1: PCBPT better). The spp columns are the "
+              "passes each integrator reached in the budget (two seeds' mean); bdpt's over pcbpt's is what a pcbpt pass "
+              "costs in bdpt passes (its overhead, all that matters on the Cornell box)."]
+    if stats:
+        lines += ["", "pcbpt's time split per pass (its first all-path render; seconds, all threads) and cache:", "",
+                  "| scene | passes | emitter paths | cache paths | CDF build | pixels | records | pool | cache MB |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        for scene in scenes:
+            a = stats.get(scene)
+            if not a:
+                continue
+            n = max(1, int(a.get("lightpath.spp", "1")))
+            per = ["%.3f" % (float(a.get("lightpath.stats." + k, "nan")) / n)
+                   for k in ("secondsEmitterPaths", "secondsCachePaths", "secondsCdfBuild", "secondsPixels")]
+            lines.append("| %s | %d | %s | %s | %s | %.1f |" % (
+                scene, n, " | ".join(per), a.get("lightpath.stats.cacheRecordsPerPass", "?"),
+                a.get("lightpath.stats.poolVerticesPerPass", "?"), float(a.get("lightpath.stats.cacheMemoryMB", "nan"))))
     lines += ["", "The thesis's Table 5.1 (nRMSE; its own equal-time renders in Mitsuba 0.6):", "",
               "| scene | BDPT | PCBPT | E_B/E_P | BDPT inner | PCBPT inner | E_B/E_P inner |", "|---|---|---|---|---|---|---|"]
     for scene, (name, a, i) in THESIS.items():

@@ -193,7 +193,7 @@ TEST_F(LightpathOutput, CheckpointsKeepTheImageOfThePassThatEndedPastEachTime) {
     for (size_t i = 0; i < a.pixels.size(); ++i) differing += a.pixels[i] != b.pixels[i];
     EXPECT_EQ(differing, 0u) << name;
   }
-  for (const char* bad : {"0.3,0.1", "0.1,x", "-1", ""}) {
+  for (const char* bad : {"0.3,0.1", "0.1,x", "-1", "", "0.1,"}) {
     EXPECT_EQ(run(std::string("-q --spp 1 --checkpoints '") + bad + "' -o " + timed + " " + scene_), 2) << bad;
     EXPECT_NE(err_.find("--checkpoints"), std::string::npos) << err_;
   }
