@@ -58,6 +58,7 @@ int renderScene(const std::string& path, const app::Options& o) {
   app::overrideIntegrator(*root, o.integrator);
   if (o.strategies) app::setIntegratorSwitch(*root, "strategies");
   if (o.inner) app::setIntegratorSwitch(*root, "inner");
+  for (const auto& [name, value] : o.integratorParameters) app::setIntegratorParameter(*root, name, value);
   const std::vector<LoadError> missing = missingPlugins(*root);
   if (!missing.empty()) {
     for (const auto& e : missing) std::cerr << e.describe() << "\n";

@@ -18,7 +18,7 @@ const char* usage =
 
 int parseOptions(int argc, char** argv, Options& o) {
   po::options_description desc("Options");
-  std::vector<std::string> defines;
+  std::vector<std::string> defines, parameters;
   double timeLimit = 0.0, writeInterval = 0.0;
   std::string checkpoints;
   int64_t spp = -1;
@@ -29,6 +29,7 @@ int parseOptions(int argc, char** argv, Options& o) {
       ("output,o", po::value<std::string>(&o.output), "output file (.exr; a .png is written beside it); default: <scene>.exr in the current folder")
       ("threads,p", po::value<int>(&o.threads), "number of render threads (default: all cores)")
       ("define,D", po::value<std::vector<std::string>>(&defines), "set a scene parameter: -D name=value (repeatable)")
+      ("param,P", po::value<std::vector<std::string>>(&parameters), "set a parameter of the scene's integrator: -P name=value, e.g. -P emitterPaths=200 (repeatable)")
       ("integrator,i", po::value<std::string>(&o.integrator), "replace the scene's integrator (path, bdpt, pcbpt, ...); its parameters come from the scene or -D")
       ("inner", "render only the inner paths, s >= 2 and t >= 2 (bdpt, pcbpt: sets their 'inner' parameter)")
       ("checkpoints", po::value<std::string>(&checkpoints), "also write the image as it is after the first pass to end past each of these seconds, e.g. 5,10,20, as <output without .exr>-t<sec>.exr")
@@ -94,6 +95,14 @@ int parseOptions(int argc, char** argv, Options& o) {
                 << checkpoints << "\"\n";
       return 2;
     }
+  }
+  for (const std::string& d : parameters) {
+    const size_t eq = d.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "lightpath: -P expects name=value, got \"" << d << "\"\n";
+      return 2;
+    }
+    o.integratorParameters.emplace_back(d.substr(0, eq), d.substr(eq + 1));
   }
   for (const std::string& d : defines) {
     const size_t eq = d.find('=');

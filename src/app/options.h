@@ -13,6 +13,7 @@ struct Options {
   std::string output;                       // -o
   int threads = 0;                          // -p (0 = all cores)
   std::map<std::string, std::string> defines;  // -D name=value
+  std::vector<std::pair<std::string, std::string>> integratorParameters;  // -P name=value
   std::string integrator;                   // -i
   std::optional<uint32_t> spp;              // --spp
   std::optional<uint64_t> seed;             // --seed

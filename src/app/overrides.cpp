@@ -1,6 +1,7 @@
 #include "overrides.h"
 #include "core/error.h"
 #include "core/log.h"
+#include <cstdlib>
 
 namespace lp::app {
 
@@ -38,6 +39,26 @@ void setIntegratorSwitch(XmlNode& root, const std::string& name) {
       return;
     }
   throw LoadError(root.location, "--" + name + " needs an integrator: the scene names none (use -i, e.g. -i bdpt)");
+}
+
+void setIntegratorParameter(XmlNode& root, const std::string& name, const std::string& value) {
+  for (XmlChild& child : root.children)
+    if (child.node->kind == ObjectKind::Integrator) {
+      Properties& p = child.node->props;
+      const SourceLocation& at = child.node->location;
+      char* end = nullptr;
+      if (value == "true" || value == "false") {
+        p.setBool(name, value == "true", at);
+      } else if (const long long i = std::strtoll(value.c_str(), &end, 10); !value.empty() && *end == '\0') {
+        p.setInt(name, i, at);
+      } else if (const double f = std::strtod(value.c_str(), &end); !value.empty() && *end == '\0') {
+        p.setFloat(name, f, at);
+      } else {
+        p.setString(name, value, at);
+      }
+      return;
+    }
+  throw LoadError(root.location, "-P " + name + " needs an integrator: the scene names none (use -i, e.g. -i bdpt)");
 }
 
 void addDefaultIntegrator(XmlNode& root) {

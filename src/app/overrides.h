@@ -16,6 +16,12 @@ void overrideIntegrator(XmlNode& root, const std::string& type);
 // warning. Throws LoadError when the scene names no integrator.
 void setIntegratorSwitch(XmlNode& root, const std::string& name);
 
+// -P name=value: sets one parameter of the scene's integrator, as if it were written in the
+// scene's <integrator> element: "true"/"false" a boolean, an integer an integer, another number
+// a float, anything else a string (the plugins' readers accept an integer where they read a
+// float). Throws LoadError when the scene names no integrator.
+void setIntegratorParameter(XmlNode& root, const std::string& name, const std::string& value);
+
 // A scene without an integrator renders with `path` and maxDepth 2 (the equivalent of Mitsuba
 // 0.6's default `direct`), with an info message; a scene with one is left as it is.
 void addDefaultIntegrator(XmlNode& root);

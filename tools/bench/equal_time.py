@@ -58,6 +58,15 @@ THESIS = {
     "dining-room": ("The Dining Room", (0.022, 0.035, 0.63), (0.021, 0.011, 1.91)),
 }
 INTEGRATORS = {"all": ["bdpt", "pcbpt", "path"], "inner": ["bdpt", "pcbpt"]}
+# --sweep: pcbpt with one setting changed at a time from the thesis's (M = 100, K = 10) and our
+# uniform share 0.25, beside bdpt and the default pcbpt, all rendered in the same run.
+SWEEP = [("pcbpt-M30", ["emitterPaths=30"]), ("pcbpt-M300", ["emitterPaths=300"]),
+         ("pcbpt-K3", ["connections=3"]), ("pcbpt-K30", ["connections=30"]),
+         ("pcbpt-u0.1", ["uniformShare=0.1"]), ("pcbpt-u0.5", ["uniformShare=0.5"])]
+SWEEP_SCENES = ["veach-ajar", "living-room-2-slit", "dining-room"]
+# label -> (integrator, its -P parameters)
+CONFIGS = {"bdpt": ("bdpt", []), "pcbpt": ("pcbpt", []), "path": ("path", [])}
+CONFIGS.update({label: ("pcbpt", params) for label, params in SWEEP})
 
 
 def fail(message):
@@ -149,8 +158,11 @@ def commit():
         return "unknown"
 
 
-def render(exe, scene_file, integrator, mode, seed, budget, checkpoints, threads, out):
+def render(exe, scene_file, label, mode, seed, budget, checkpoints, threads, out):
+    integrator, params = CONFIGS[label]
     cmd = [exe, "-i", integrator, "--seed", str(seed), "--time-limit", str(budget), "-z", "-q", "-o", out]
+    for p in params:
+        cmd += ["-P", p]
     if checkpoints:
         cmd += ["--checkpoints", ",".join("%g" % c for c in checkpoints)]
     if mode == "inner":
@@ -175,6 +187,8 @@ def main():
     ap.add_argument("--scenes", default="", help="comma-separated, from: " + ", ".join(SCENES))
     ap.add_argument("--seeds", type=int, default=2, help="independent renders per integrator and mode (at least 2)")
     ap.add_argument("--quick", action="store_true", help="short budgets and two scenes (CI)")
+    ap.add_argument("--sweep", action="store_true",
+                    help="pcbpt settings one at a time (M, K, uniform share) beside bdpt and the defaults; writes sweep.md")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "results"), help="output folder")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"), help="build folder with lightpath and exr2npy")
     ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"), help="the shared folder")
@@ -188,7 +202,12 @@ def main():
         fail("needs python3-matplotlib (tools/install-deps.sh installs it)")
 
     budget = args.time if args.time is not None else (3.0 if args.quick else 45.0)
-    scenes = args.scenes.split(",") if args.scenes else (QUICK_SCENES if args.quick else DEFAULT_SCENES)
+    scenes = args.scenes.split(",") if args.scenes else (
+        QUICK_SCENES if args.quick else SWEEP_SCENES if args.sweep else DEFAULT_SCENES)
+    global INTEGRATORS
+    if args.sweep:
+        labels = ["bdpt", "pcbpt"] + [label for label, _ in SWEEP]
+        INTEGRATORS = {"all": labels, "inner": labels}
     unknown = [s for s in scenes if s not in SCENES]
     if unknown:
         fail("unknown scene %s (have: %s)" % (", ".join(unknown), ", ".join(SCENES)))
@@ -292,18 +311,26 @@ def main():
                     sheet[("all", "reference")] = (target if use_ref else pooled, None)
                 else:
                     sheet[("inner", "reference")] = (pooled, None)
-            write_sheet(args.out, scene, sheet, budget, reference is not None)
-        write_csv(args.out, rows)
-        write_plots(args.out, scenes, rows)
+            if not args.sweep:
+                write_sheet(args.out, scene, sheet, budget, reference is not None)
+        if not args.sweep:
+            write_csv(args.out, rows, "errors.csv")
+            write_plots(args.out, scenes, rows)
+        else:
+            write_csv(args.out, rows, "sweep-errors.csv")
     wall = (datetime.datetime.now() - started).total_seconds()
+    if args.sweep:
+        write_sweep(args.out, scenes, table, budget, args, measured, wall)
+        print(open(os.path.join(args.out, "sweep.md")).read())
+        return
     write_table(args.out, scenes, table, checks, budget, checkpoints, args, measured, stats, wall)
     print(open(os.path.join(args.out, "table.md")).read())
     if not all(ok for *_, ok in checks):
         print("equal_time: the two error estimates DISAGREE for some all-path renders (see table.md)")
 
 
-def write_csv(out, rows):
-    with open(os.path.join(out, "errors.csv"), "w", newline="") as f:
+def write_csv(out, rows, name):
+    with open(os.path.join(out, name), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
         w.writeheader()
         for r in rows:
@@ -354,6 +381,26 @@ def write_sheet(out, scene, sheet, budget, has_reference):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "%s-sheet.png" % scene), dpi=90)
     plt.close(fig)
+
+
+def write_sweep(out, scenes, table, budget, args, measured, wall):
+    lines = ["# pcbpt settings at equal time (one changed at a time)", "",
+             "- date: %s" % datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+             "- machine: %s" % machine(), "- commit: %s" % measured,
+             "- the whole run took %.1f min" % (wall / 60),
+             "- budget: %g s per render, %d seeds per setting and mode, threads: %s; errors as in table.md" % (
+                 budget, args.seeds, args.threads or "all"), "",
+             "E_B/E: bdpt's nRMSE over the setting's (above 1: better than bdpt); spp: passes reached.", "",
+             "| scene | setting | nRMSE all | E_B/E all | nRMSE inner | E_B/E inner | spp |", "|---|---|---|---|---|---|---|"]
+    for scene in scenes:
+        b, bi = table[(scene, "all", "bdpt")], table[(scene, "inner", "bdpt")]
+        for label in INTEGRATORS["all"]:
+            a, i = table[(scene, "all", label)], table[(scene, "inner", label)]
+            name = label if label != "pcbpt" else "pcbpt (M 100, K 10, u 0.25)"
+            lines.append("| %s | %s | %.4f | %.2f | %.4f | %.2f | %d |" % (
+                scene, name, a[0], ratio(b[0], a[0]), i[0], ratio(bi[0], i[0]), a[3]))
+    with open(os.path.join(out, "sweep.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
 
 
 def write_table(out, scenes, table, checks, budget, checkpoints, args, measured, stats, wall):

@@ -209,3 +209,25 @@ TEST_F(LightpathOutput, InnerSetsTheIntegratorsInnerParameter) {
 }
 
 }  // namespace
+
+namespace {
+
+// -P name=value sets a parameter of the scene's integrator with the type its text reads as, as
+// the header records; a value the plugin rejects is the plugin's error at the integrator's line,
+// and a -P without "=" is a usage error.
+TEST_F(LightpathOutput, ParamSetsAnIntegratorParameter) {
+  const std::string exr = (dir_ / "param.exr").string();
+  ASSERT_EQ(run("-q -i bdpt -P maxDepth=3 -P lightImage=false -P misHeuristic=power --spp 1 -o " + exr + " " + scene_), 0)
+      << err_;
+  const lp::ImageMetadata md = lp::readEXRMetadata(exr);
+  EXPECT_EQ(lookup(md, "lightpath.integrator.maxDepth"), "3");
+  EXPECT_EQ(lookup(md, "lightpath.integrator.lightImage"), "false");
+  EXPECT_EQ(lookup(md, "lightpath.integrator.misHeuristic"), "power");
+  EXPECT_EQ(run("-q -i bdpt -P maxDepth=-7 --spp 1 -o " + exr + " " + scene_), 1);
+  EXPECT_NE(err_.find("maxDepth"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("room.xml:"), std::string::npos) << err_;
+  EXPECT_EQ(run("-q -i bdpt -P maxDepth --spp 1 -o " + exr + " " + scene_), 2);
+  EXPECT_NE(err_.find("-P expects name=value"), std::string::npos) << err_;
+}
+
+}  // namespace
