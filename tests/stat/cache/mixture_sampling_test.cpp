@@ -164,6 +164,30 @@ TEST(ConnectionMixture, ASingleVertexPoolIsAlwaysDrawn) {
   EXPECT_EQ(q, 1.0);
 }
 
+TEST(ConnectionMixture, ManyDrawsAtOnceEqualOneAfterTheOther) {
+  // pcbpt draws a vertex's K connections in one call (blocks first, then inside them); every
+  // index and q must be those of the single draws, whatever the order of the blocks.
+  const CdfTable t = randomTable(8, 557, 5, 0.9);
+  const std::vector<size_t> rows{1, 2, 3, 4, 5, 6};
+  const std::vector<double> w(6, 1.0 / 6);
+  lp::PCG32 rng;
+  rng.seed(3, 4);
+  for (int round = 0; round < 200; ++round) {
+    const int n = 1 + round % 40;  // also more than one batch
+    std::vector<double> xi(static_cast<size_t>(n)), qMany(static_cast<size_t>(n));
+    std::vector<size_t> many(static_cast<size_t>(n));
+    for (double& x : xi) x = rng.nextDouble();
+    const ConnectionMixture batch(t, rows.data(), w.data(), 6, 0.25);
+    batch.sample(xi.data(), n, many.data(), qMany.data());
+    const ConnectionMixture single(t, rows.data(), w.data(), 6, 0.25);
+    for (int d = 0; d < n; ++d) {
+      double q = 0;
+      ASSERT_EQ(single.sample(xi[size_t(d)], q), many[size_t(d)]);
+      ASSERT_EQ(q, qMany[size_t(d)]);
+    }
+  }
+}
+
 TEST(ConnectionMixture, TheChiSquareTestRejectsASamplerWithoutTheUniformShare) {
   // Broken variant: draws from the records alone (u = 0) while the estimator would use q with
   // u = 0.3. The test must see it.
