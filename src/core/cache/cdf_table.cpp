@@ -1,4 +1,5 @@
 #include "core/cache/cdf_table.h"
+#include <algorithm>
 #include <cmath>
 
 namespace lp {
@@ -44,13 +45,27 @@ void CdfTable::setRow(size_t r, const float* w) {
 }
 
 void CdfTable::seal() {
-  for (size_t r = 0; r < rows_; ++r)
-    if (pending_[r].size() > 0xFFFFu) {  // more steps than a head can point past: uniform instead
+  // Each step becomes ceil(rise / MaxRise) entries at its index.
+  auto entries = [](const std::vector<uint64_t>& steps) {
+    size_t n = 0;
+    uint32_t previous = 0;
+    for (uint64_t st : steps) {
+      const uint32_t f = uint32_t(st & 0xFFFFu);
+      n += (f - previous + MaxRise - 1) / MaxRise;
+      previous = f;
+    }
+    return n;
+  };
+  size_t total = 0;
+  for (size_t r = 0; r < rows_; ++r) {
+    const size_t n = entries(pending_[r]);
+    if (n > 0xFFFFu) {  // more entries than a head can point past: uniform instead
       pending_[r].clear();
       empty_[r] = 1;
+    } else {
+      total += n;
     }
-  size_t total = 0;
-  for (const auto& s : pending_) total += s.size();
+  }
   steps_.resize(total);
   const size_t B = blocks();
   size_t at = 0;
@@ -61,10 +76,15 @@ void CdfTable::seal() {
     uint32_t f = 0;
     size_t i = 0;
     for (size_t b = 0; b < B; ++b) {
-      heads[b] = uint32_t(i) << 16 | f;
-      for (; i < steps.size() && (steps[i] >> 16) < (b + 1) * BlockSize; ++i, ++at) {
-        f = uint32_t(steps[i] & 0xFFFFu);
-        steps_[at] = Step{uint16_t(f), uint8_t((steps[i] >> 16) % BlockSize)};
+      heads[b] = uint32_t(at - rowStart_[r]) << 16 | f;
+      for (; i < steps.size() && (steps[i] >> 16) < (b + 1) * BlockSize; ++i) {
+        const uint32_t index = uint32_t((steps[i] >> 16) % BlockSize), next = uint32_t(steps[i] & 0xFFFFu);
+        for (uint32_t rise = next - f; rise > 0;) {
+          const uint32_t part = std::min(rise, MaxRise);
+          steps_[at++] = Step(index << 11 | part);
+          rise -= part;
+        }
+        f = next;
       }
     }
   }

@@ -7,12 +7,14 @@
 // Sparse rows: most of a record's pool vertices are occluded from it or face away (8% of the
 // entries are non-zero on veach-ajar, 4% on the White Room with the blinds down, 13-49% on the
 // other shared scenes), so a row keeps only the indices where its quantised CDF steps, each as
-// (F after it, its index within its block): 3 bytes per step instead of 2 bytes per pool vertex.
+// 16 bits: its index within its block and how much F rises there (a rise above 2047 / 65535 of
+// the row is split into several entries at the same index; at most 32 such in a row, since the
+// rises add up to 65535): 2 bytes per step instead of 2 bytes per pool vertex.
 // Per block of BlockSize indices one 32-bit head holds F at the block's start and where the
 // block's steps begin (relative to the row's first step), so a search reads the heads for the
 // block and one short run of steps inside it. F_r(j) is the same 16-bit integer as in a dense
 // row, so the sampler's arithmetic, and every image, is what a dense table gives. A row with
-// more than 65535 steps (only possible in a pool of more vertices) is kept as empty, i.e. as the
+// more than 65535 entries (only possible in a pool of more vertices) is kept as empty, i.e. as the
 // uniform distribution: a worse distribution for that record, never a wrong q.
 #pragma once
 #include <cstddef>
@@ -54,20 +56,17 @@ class CdfTable {
   uint32_t stored(size_t r, size_t j) const {
     const Block k = block(r, j / BlockSize);
     uint32_t f = k.start;
-    for (uint32_t i = 0; i < k.count && k.steps[i].index < j % BlockSize; ++i) f = k.steps[i].value;
+    for (uint32_t i = 0; i < k.count && stepIndex(k.steps[i]) < j % BlockSize; ++i) f += stepRise(k.steps[i]);
     return f;
   }
 
-  // One step of a row: F_r(b * BlockSize + index + 1) = value / Scale, for the block b it lies in.
-#pragma pack(push, 1)
-  struct Step {
-    uint16_t value;
-    uint8_t index;
-  };
-#pragma pack(pop)
-  static_assert(sizeof(Step) == 3, "a step is 3 bytes");
-  // Block b of row r: F at its start (F_r(b * BlockSize) * Scale) and its steps in index order;
-  // F is constant between steps.
+  // One entry of a row: F rises by rise / Scale at index b * BlockSize + index of its block b.
+  using Step = uint16_t;
+  static constexpr uint32_t MaxRise = (1u << 11) - 1;
+  static uint32_t stepIndex(Step s) { return uint32_t(s) >> 11; }
+  static uint32_t stepRise(Step s) { return uint32_t(s) & MaxRise; }
+  // Block b of row r: F at its start (F_r(b * BlockSize) * Scale) and its entries in index
+  // order; F_r(b * BlockSize + i) * Scale is the start plus the rises of the entries with index < i.
   struct Block {
     uint32_t start;
     const Step* steps;

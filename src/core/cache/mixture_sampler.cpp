@@ -74,7 +74,7 @@ size_t ConnectionMixture::searchBlock(double xi, Bracket br, double& q) const {
       const double qMid = combine(mid, [&](int i) {
         const CdfTable::Block& k = blocks[i];
         uint32_t f = k.start;
-        for (uint32_t n = 0; n < k.count && k.steps[n].index < within; ++n) f = k.steps[n].value;
+        for (uint32_t n = 0; n < k.count && CdfTable::stepIndex(k.steps[n]) < within; ++n) f += CdfTable::stepRise(k.steps[n]);
         return f;
       });
       if (qMid <= xi) {
