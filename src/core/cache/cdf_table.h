@@ -54,10 +54,7 @@ class CdfTable {
   }
   // F_r(j) * Scale as stored, for 0 < j < poolSize (non-empty rows only).
   uint32_t stored(size_t r, size_t j) const {
-    const Block k = block(r, j / BlockSize);
-    uint32_t f = k.start;
-    for (uint32_t i = 0; i < k.count && stepIndex(k.steps[i]) < j % BlockSize; ++i) f += stepRise(k.steps[i]);
-    return f;
+    return valueAt(block(r, j / BlockSize), j % BlockSize);
   }
 
   // One entry of a row: F rises by rise / Scale at index b * BlockSize + index of its block b.
@@ -72,6 +69,12 @@ class CdfTable {
     const Step* steps;
     uint32_t count;
   };
+  // F_r(b * BlockSize + within) * Scale from block b's start and entries, within < BlockSize.
+  static uint32_t valueAt(const Block& k, size_t within) {
+    uint32_t f = k.start;
+    for (uint32_t i = 0; i < k.count && stepIndex(k.steps[i]) < within; ++i) f += stepRise(k.steps[i]);
+    return f;
+  }
   // F_r(b * BlockSize) * Scale, b = 0 .. blocks() - 1, from the row's heads.
   uint32_t blockStartValue(size_t r, size_t b) const { return heads_[r * blocks() + b] & 0xFFFFu; }
   Block block(size_t r, size_t b) const {

@@ -71,12 +71,7 @@ size_t ConnectionMixture::searchBlock(double xi, Bracket br, double& q) const {
     while (br.hi - br.lo > 1) {
       const size_t mid = br.lo + (br.hi - br.lo) / 2;
       const size_t within = mid - b * B;
-      const double qMid = combine(mid, [&](int i) {
-        const CdfTable::Block& k = blocks[i];
-        uint32_t f = k.start;
-        for (uint32_t n = 0; n < k.count && CdfTable::stepIndex(k.steps[n]) < within; ++n) f += CdfTable::stepRise(k.steps[n]);
-        return f;
-      });
+      const double qMid = combine(mid, [&](int i) { return CdfTable::valueAt(blocks[i], within); });
       if (qMid <= xi) {
         br.lo = mid;
         br.qLo = qMid;
