@@ -1,5 +1,6 @@
 #include "core/cache/mixture_sampler.h"
 #include <algorithm>
+#include <cstdint>
 
 namespace lp {
 namespace cache {
@@ -61,43 +62,75 @@ void ConnectionMixture::prefetchBlock(const Bracket& br) const {
   for (int i = 0; i < k_; ++i) __builtin_prefetch(table_->block(rows_[i], br.lo / CdfTable::BlockSize).steps);
 }
 
-size_t ConnectionMixture::searchBlock(double xi, Bracket br, double& q) const {
+void ConnectionMixture::blockValues(size_t b, BlockValues& out) const {
+  // F_i at every index of the block: the start plus a running sum of the rises (the same
+  // integers CdfTable::valueAt gives), so the bisection below reads them instead of scanning a
+  // row's steps again at each of its probes.
   constexpr size_t B = CdfTable::BlockSize;
-  if (br.hi - br.lo > 1) {
-    // Inside the block each record's F is its value at the block's start until its next step.
-    const size_t b = br.lo / B;
-    CdfTable::Block blocks[MaxNeighbours];
-    for (int i = 0; i < k_; ++i) blocks[i] = table_->block(rows_[i], b);
-    while (br.hi - br.lo > 1) {
-      const size_t mid = br.lo + (br.hi - br.lo) / 2;
-      const size_t within = mid - b * B;
-      const double qMid = combine(mid, [&](int i) { return CdfTable::valueAt(blocks[i], within); });
-      if (qMid <= xi) {
-        br.lo = mid;
-        br.qLo = qMid;
-      } else {
-        br.hi = mid;
-        br.qHi = qMid;
-      }
+  for (int i = 0; i < k_; ++i) {
+    const CdfTable::Block blk = table_->block(rows_[i], b);
+    uint32_t rise[B] = {};
+    for (uint32_t e = 0; e < blk.count; ++e) rise[CdfTable::stepIndex(blk.steps[e])] += CdfTable::stepRise(blk.steps[e]);
+    uint32_t f = blk.start;
+    for (size_t w = 0; w < B; ++w) {
+      out.f[i][w] = f;
+      f += rise[w];
+    }
+  }
+  out.block = b;
+}
+
+size_t ConnectionMixture::searchBlock(double xi, Bracket br, const BlockValues& values, double& q) const {
+  constexpr size_t B = CdfTable::BlockSize;
+  const size_t base = values.block * B;
+  while (br.hi - br.lo > 1) {
+    const size_t mid = br.lo + (br.hi - br.lo) / 2;
+    const double qMid = combine(mid, [&](int i) { return values.f[i][mid - base]; });
+    if (qMid <= xi) {
+      br.lo = mid;
+      br.qLo = qMid;
+    } else {
+      br.hi = mid;
+      br.qHi = qMid;
     }
   }
   q = br.qHi - br.qLo;
   return br.lo;
 }
 
-size_t ConnectionMixture::sample(double xi, double& q) const { return searchBlock(xi, findBlock(xi), q); }
+size_t ConnectionMixture::sample(double xi, double& q) const {
+  const Bracket br = findBlock(xi);
+  BlockValues values;
+  if (br.hi - br.lo > 1) blockValues(br.lo / CdfTable::BlockSize, values);
+  return searchBlock(xi, br, values, q);
+}
 
 void ConnectionMixture::sample(const double* xi, int n, size_t* index, double* q) const {
-  // All blocks first, then the searches inside them: the rows' steps of every draw are fetched
-  // from memory at once instead of one draw's after the other's.
+  // All blocks first, then the searches inside them in block order: the rows' steps of every
+  // draw are fetched from memory at once, and draws that fall in the same block (most of them
+  // where the distribution is concentrated) share its values.
+  constexpr size_t B = CdfTable::BlockSize;
   Bracket br[MaxBatch];
+  int order[MaxBatch];
+  BlockValues values;
   for (int first = 0; first < n; first += MaxBatch) {
     const int m = std::min(MaxBatch, n - first);
     for (int d = 0; d < m; ++d) {
       br[d] = findBlock(xi[first + d]);
       prefetchBlock(br[d]);
+      int at = d;  // insertion sort by block
+      while (at > 0 && br[order[at - 1]].lo > br[d].lo) {
+        order[at] = order[at - 1];
+        --at;
+      }
+      order[at] = d;
     }
-    for (int d = 0; d < m; ++d) index[first + d] = searchBlock(xi[first + d], br[d], q[first + d]);
+    values.block = SIZE_MAX;
+    for (int o = 0; o < m; ++o) {
+      const int d = order[o];
+      if (br[d].hi - br[d].lo > 1 && values.block != br[d].lo / B) blockValues(br[d].lo / B, values);
+      index[first + d] = searchBlock(xi[first + d], br[d], values, q[first + d]);
+    }
   }
 }
 

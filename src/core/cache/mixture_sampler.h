@@ -59,7 +59,12 @@ class ConnectionMixture {
   struct Bracket;
   Bracket findBlock(double xi) const;
   void prefetchBlock(const Bracket& br) const;
-  size_t searchBlock(double xi, Bracket br, double& q) const;
+  struct BlockValues {
+    size_t block;                                    // which block f describes
+    uint32_t f[MaxNeighbours][CdfTable::BlockSize];  // F_i * Scale at each index of the block
+  };
+  void blockValues(size_t b, BlockValues& out) const;
+  size_t searchBlock(double xi, Bracket br, const BlockValues& values, double& q) const;
   static constexpr int MaxBatch = 16;
 
   const CdfTable* table_;
