@@ -69,12 +69,13 @@ void ConnectionMixture::blockValues(size_t b, BlockValues& out) const {
   constexpr size_t B = CdfTable::BlockSize;
   for (int i = 0; i < k_; ++i) {
     const CdfTable::Block blk = table_->block(rows_[i], b);
-    uint32_t rise[B] = {};
-    for (uint32_t e = 0; e < blk.count; ++e) rise[CdfTable::stepIndex(blk.steps[e])] += CdfTable::stepRise(blk.steps[e]);
-    uint32_t f = blk.start;
+    uint16_t rise[B] = {};
+    for (uint32_t e = 0; e < blk.count; ++e) rise[CdfTable::stepIndex(blk.steps[e])] =
+          uint16_t(rise[CdfTable::stepIndex(blk.steps[e])] + CdfTable::stepRise(blk.steps[e]));
+    uint16_t f = uint16_t(blk.start);  // F <= Scale = 65535 everywhere, so no sum overflows
     for (size_t w = 0; w < B; ++w) {
       out.f[i][w] = f;
-      f += rise[w];
+      f = uint16_t(f + rise[w]);
     }
   }
   out.block = b;

@@ -61,7 +61,7 @@ class ConnectionMixture {
   void prefetchBlock(const Bracket& br) const;
   struct BlockValues {
     size_t block;                                    // which block f describes
-    uint32_t f[MaxNeighbours][CdfTable::BlockSize];  // F_i * Scale at each index of the block
+    uint16_t f[MaxNeighbours][CdfTable::BlockSize];  // F_i * Scale at each index of the block
   };
   void blockValues(size_t b, BlockValues& out) const;
   size_t searchBlock(double xi, Bracket br, const BlockValues& values, double& q) const;
