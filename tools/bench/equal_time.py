@@ -62,7 +62,9 @@ INTEGRATORS = {"all": ["bdpt", "pcbpt", "path"], "inner": ["bdpt", "pcbpt"]}
 # uniform share 0.25, beside bdpt and the default pcbpt, all rendered in the same run.
 SWEEP = [("pcbpt-M30", ["emitterPaths=30"]), ("pcbpt-M300", ["emitterPaths=300"]),
          ("pcbpt-K3", ["connections=3"]), ("pcbpt-K30", ["connections=30"]),
-         ("pcbpt-u0.1", ["uniformShare=0.1"]), ("pcbpt-u0.5", ["uniformShare=0.5"])]
+         ("pcbpt-u0.1", ["uniformShare=0.1"]), ("pcbpt-u0.5", ["uniformShare=0.5"]),
+         ("pcbpt-recordBsdf", ["recordBsdf=true"]), ("pcbpt-distance", ["interpolation=distance"]),
+         ("pcbpt-normal", ["interpolation=normal"])]
 SWEEP_SCENES = ["veach-ajar", "living-room-2-slit", "dining-room"]
 # label -> (integrator, its -P parameters)
 CONFIGS = {"bdpt": ("bdpt", []), "pcbpt": ("pcbpt", []), "path": ("path", [])}
@@ -188,7 +190,10 @@ def main():
     ap.add_argument("--seeds", type=int, default=2, help="independent renders per integrator and mode (at least 2)")
     ap.add_argument("--quick", action="store_true", help="short budgets and two scenes (CI)")
     ap.add_argument("--sweep", action="store_true",
-                    help="pcbpt settings one at a time (M, K, uniform share) beside bdpt and the defaults; writes sweep.md")
+                    help="pcbpt settings one at a time (M, K, uniform share, recordBsdf, interpolation) beside bdpt and the defaults; writes sweep.md")
+    ap.add_argument("--settings", default="",
+                    help="with --sweep: only these of its settings (comma-separated labels, e.g. pcbpt-K3,pcbpt-normal)")
+    ap.add_argument("--sweep-file", default="sweep.md", help="with --sweep: the Markdown file written into --out")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "results"), help="output folder")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"), help="build folder with lightpath and exr2npy")
     ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"), help="the shared folder")
@@ -206,7 +211,11 @@ def main():
         QUICK_SCENES if args.quick else SWEEP_SCENES if args.sweep else DEFAULT_SCENES)
     global INTEGRATORS
     if args.sweep:
-        labels = ["bdpt", "pcbpt"] + [label for label, _ in SWEEP]
+        chosen = args.settings.split(",") if args.settings else [label for label, _ in SWEEP]
+        unknown = [c for c in chosen if c not in dict(SWEEP)]
+        if unknown:
+            fail("unknown setting %s (have: %s)" % (", ".join(unknown), ", ".join(label for label, _ in SWEEP)))
+        labels = ["bdpt", "pcbpt"] + chosen
         INTEGRATORS = {"all": labels, "inner": labels}
     unknown = [s for s in scenes if s not in SCENES]
     if unknown:
@@ -317,11 +326,11 @@ def main():
             write_csv(args.out, rows, "errors.csv")
             write_plots(args.out, scenes, rows)
         else:
-            write_csv(args.out, rows, "sweep-errors.csv")
+            write_csv(args.out, rows, os.path.splitext(args.sweep_file)[0] + "-errors.csv")
     wall = (datetime.datetime.now() - started).total_seconds()
     if args.sweep:
         write_sweep(args.out, scenes, table, budget, args, measured, wall)
-        print(open(os.path.join(args.out, "sweep.md")).read())
+        print(open(os.path.join(args.out, args.sweep_file)).read())
         return
     write_table(args.out, scenes, table, checks, budget, checkpoints, args, measured, stats, wall)
     print(open(os.path.join(args.out, "table.md")).read())
@@ -399,7 +408,7 @@ def write_sweep(out, scenes, table, budget, args, measured, wall):
             name = label if label != "pcbpt" else "pcbpt (M 100, K 10, u 0.25)"
             lines.append("| %s | %s | %.4f | %.2f | %.4f | %.2f | %d |" % (
                 scene, name, a[0], ratio(b[0], a[0]), i[0], ratio(bi[0], i[0]), a[3]))
-    with open(os.path.join(out, "sweep.md"), "w") as f:
+    with open(os.path.join(out, args.sweep_file), "w") as f:
         f.write("\n".join(lines) + "\n")
 
 

@@ -141,7 +141,7 @@ void ImportanceCache::build(const Scene& scene, const Sampler& prototype, uint32
     });
   cdfs_.seal();
   std::vector<CacheRecord> records(R);
-  for (size_t r = 0; r < R; ++r) records[r] = CacheRecord{recordVertices[r].p(), recordVertices[r].ng()};
+  for (size_t r = 0; r < R; ++r) records[r] = CacheRecord{recordVertices[r].p(), arrivalNormal(recordVertices[r])};
   records_.build(std::move(records));
   stats_.cdfSeconds = secondsSince(t0);
 
@@ -158,10 +158,41 @@ void ImportanceCache::clear() {
   stats_ = CacheStats{};
 }
 
-ConnectionMixture ImportanceCache::mixtureAt(const Point3& p, size_t* rows, double* weights) const {
+Normal3 arrivalNormal(const bidir::PathVertex& v) {
+  const Normal3 n = v.ng();
+  return glm::dot(n, v.si.toWorld(v.si.wi)) < 0.f ? -n : n;
+}
+
+bool parseInterpolation(const std::string& name, Interpolation& out) {
+  if (name == "equal") out = Interpolation::Equal;
+  else if (name == "distance") out = Interpolation::Distance;
+  else if (name == "normal") out = Interpolation::Normal;
+  else return false;
+  return true;
+}
+
+const char* interpolationName(Interpolation i) {
+  return i == Interpolation::Distance ? "distance" : i == Interpolation::Normal ? "normal" : "equal";
+}
+
+ConnectionMixture ImportanceCache::mixtureAt(const Point3& p, const Normal3& n, size_t* rows, double* weights) const {
   float d2[MaxNeighbours];
   const int k = records_.nearest(p, std::min(settings_.knn, MaxNeighbours), rows, d2);
-  for (int i = 0; i < k; ++i) weights[i] = 1.0 / double(k);
+  // Any weights are correct (q is evaluated for what was drawn); they only decide how well q
+  // follows the query point's own distribution. All-zero weights fall back to equal ones.
+  double total = 0.0;
+  for (int i = 0; i < k; ++i) {
+    double w = 1.0;
+    if (settings_.interpolation == Interpolation::Distance) {
+      const double far = double(d2[k - 1]);  // the farthest of the k, closest first
+      w = far > 0.0 ? 1.0 - double(d2[i]) / (2.0 * far) : 1.0;
+    } else if (settings_.interpolation == Interpolation::Normal) {
+      w = std::max(0.0, double(glm::dot(n, records_.record(rows[i]).n)));
+    }
+    weights[i] = w;
+    total += w;
+  }
+  for (int i = 0; i < k; ++i) weights[i] = total > 0.0 ? weights[i] / total : 1.0 / double(k);
   return ConnectionMixture(cdfs_, rows, weights, k, settings_.uniformShare);
 }
 

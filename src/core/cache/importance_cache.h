@@ -12,6 +12,7 @@
 #include "core/cache/emitter_pool.h"
 #include "core/cache/mixture_sampler.h"
 #include "core/cache/record_index.h"
+#include <string>
 
 namespace lp {
 
@@ -20,12 +21,25 @@ class Sampler;
 
 namespace cache {
 
+// How a query weights its k nearest records (the thesis weights them equally).
+enum class Interpolation {
+  Equal,     // w_k = 1 / k
+  Distance,  // w_k ~ 1 - d_k^2 / (2 d_max^2): nearer records count more, the k-th still half
+  Normal,    // w_k ~ max(0, n . n_k), both normals on the side the path arrived from: records
+             // on surfaces facing another way (or the back of a thin wall) count less
+};
+// A vertex's geometric normal turned to the side its incoming direction lies on.
+Normal3 arrivalNormal(const bidir::PathVertex& v);
+bool parseInterpolation(const std::string& name, Interpolation& out);
+const char* interpolationName(Interpolation i);
+
 struct CacheSettings {
   int emitterPaths = 100;     // M
   double cacheRatio = 0.04;   // C = cacheRatio x rendered pixels
   int knn = 6;                // records per query
   double uniformShare = 0.25; // u
   bool recordBsdf = false;    // include the record's BSDF in its distribution
+  Interpolation interpolation = Interpolation::Equal;
   bool streamShadowRays = true;  // a record's visibility rays as one Embree stream query
   bidir::WalkLimits sensorWalk, emitterWalk;
 };
@@ -52,9 +66,11 @@ class ImportanceCache {
   const EmitterPool& pool() const { return pool_; }
   const CacheStats& stats() const { return stats_; }
 
-  // The connection distribution at query point p: its knn nearest records, equally weighted,
-  // mixed with the uniform share. `rows` and `weights` are the caller's scratch (MaxNeighbours).
-  ConnectionMixture mixtureAt(const Point3& p, size_t* rows, double* weights) const;
+  // The connection distribution at query point p (n: its geometric normal on the side the path
+  // arrived from, see arrivalNormal): its knn nearest records,
+  // weighted as settings.interpolation says, mixed with the uniform share. `rows` and `weights`
+  // are the caller's scratch (MaxNeighbours each).
+  ConnectionMixture mixtureAt(const Point3& p, const Normal3& n, size_t* rows, double* weights) const;
 
  private:
   CacheSettings settings_;

@@ -122,7 +122,8 @@ TEST(PcbptIntegrator, InnerPathsEqualBdptsInnerPaths) {
 
 // The furnace's exact value Le / (1 - albedo) = 2 with the thesis's settings and with the
 // extremes: one cached emitter path, one connection, more neighbours than records, the
-// correlation-blind counts, the record's BSDF in the distribution, no light image.
+// correlation-blind counts, the record's BSDF in the distribution, the two other record
+// weightings, no light image.
 TEST(PcbptIntegrator, FurnaceGivesItsExactValueWithExtremeSettings) {
   const std::vector<std::string> variants = {
       "",
@@ -130,6 +131,8 @@ TEST(PcbptIntegrator, FurnaceGivesItsExactValueWithExtremeSettings) {
       R"(<integer name="knn" value="32"/><float name="cacheRatio" value="0.002"/>)",
       R"(<string name="misCounts" value="uncorrelated"/>)",
       R"(<boolean name="recordBsdf" value="true"/>)",
+      R"(<string name="interpolation" value="distance"/>)",
+      R"(<string name="interpolation" value="normal"/>)",
       R"(<boolean name="lightImage" value="false"/><boolean name="sampleDirect" value="false"/>)",
   };
   for (const std::string& params : variants) {
@@ -167,6 +170,7 @@ TEST(PcbptIntegrator, BadParametersAreErrorsAtTheirLine) {
       {R"(<float name="uniformShare" value="1"/>)", "uniformShare"},
       {R"(<float name="uniformShare" value="-0.1"/>)", "uniformShare"},
       {R"(<string name="misCounts" value="sometimes"/>)", "misCounts"},
+      {R"(<string name="interpolation" value="nearest"/>)", "interpolation"},
   };
   for (const auto& [params, name] : bad) {
     try {

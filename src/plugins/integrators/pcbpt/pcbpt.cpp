@@ -29,6 +29,9 @@ class ProbabilisticConnections final : public Integrator {
     c.knn = int(props.getInt("knn", 6));
     c.uniformShare = props.getFloat("uniformShare", 0.25f);
     c.recordBsdf = props.getBool("recordBsdf", false);
+    const std::string interpolation = props.getString("interpolation", "equal");
+    if (!cache::parseInterpolation(interpolation, c.interpolation))
+      props.fail("interpolation", "must be \"equal\", \"distance\" or \"normal\", not \"" + interpolation + "\"");
     c.streamShadowRays = props.getBool("streamShadowRays", true);
     misCounts_ = props.getString("misCounts", "correlated");
     if (c.emitterPaths < 1) props.fail("emitterPaths", "must be at least 1");
@@ -131,6 +134,7 @@ class ProbabilisticConnections final : public Integrator {
                        {"knn", std::to_string(settings_.knn)},
                        {"uniformShare", std::to_string(settings_.uniformShare)},
                        {"recordBsdf", settings_.recordBsdf ? "true" : "false"},
+                       {"interpolation", cache::interpolationName(settings_.interpolation)},
                        {"streamShadowRays", settings_.streamShadowRays ? "true" : "false"},
                        {"misCounts", misCounts_}});
     return p;
@@ -143,6 +147,7 @@ class ProbabilisticConnections final : public Integrator {
     os << "pcbpt[" << options_.describe() << ", emitterPaths=" << settings_.emitterPaths
        << ", connections=" << connections_ << ", cacheRatio=" << settings_.cacheRatio << ", knn=" << settings_.knn
        << ", uniformShare=" << settings_.uniformShare << (settings_.recordBsdf ? ", recordBsdf" : "")
+       << ", interpolation=" << cache::interpolationName(settings_.interpolation)
        << ", misCounts=" << misCounts_ << "]";
     return os.str();
   }
@@ -180,7 +185,7 @@ class ProbabilisticConnections final : public Integrator {
     for (int t = 2; t <= paths.nz && t + 1 <= maxLength; ++t) {
       const bidir::PathVertex& C = paths.z[t - 1];
       if (!bidir::canScatterSmoothly(C)) continue;
-      const cache::ConnectionMixture q = cache_.mixtureAt(C.p(), rows, weights);
+      const cache::ConnectionMixture q = cache_.mixtureAt(C.p(), cache::arrivalNormal(C), rows, weights);
       for (int first = 0; first < connections_; first += ConnectionChunk) {
         const int chunk = std::min(ConnectionChunk, connections_ - first);
         // 48 random bits a draw: the search resolves probabilities far below one float's 2^-24.
@@ -260,5 +265,7 @@ LP_EXPORT_PLUGIN(integrator, "pcbpt", lp::ProbabilisticConnections,
                  "- knn (integer, 6): nearest cache records whose distributions a query mixes\n"
                  "- uniformShare (float, 0.25): defensive uniform share of the connection distribution (0: biased, warned)\n"
                  "- recordBsdf (boolean, false): include the record's own BSDF in its distribution\n"
+                 "- interpolation (string, equal): weights of the knn records of a query: equal (thesis), distance "
+                 "(1 - d^2 / 2 d_max^2) or normal (max(0, n . n_k))\n"
                  "- streamShadowRays (boolean, true): trace a record's visibility rays as one Embree stream query\n"
                  "- misCounts (string, correlated): correlated (thesis eq. 3.7, 3.8) or uncorrelated (M samples)")
