@@ -327,13 +327,21 @@ const std::vector<BenchScene>& benchScenes() {
 }
 // Where one integrator needs more samples than the scene's spp, or can do with fewer. The spp
 // is split into two seed groups of kRenders renders of spp / 4 each. pcbpt takes a quarter of
-// bdpt's spp: its pass costs about four of bdpt's (docs/pcbpt.md).
+// bdpt's spp: its pass costs about four of bdpt's (docs/pcbpt.md). Every strict case must still
+// see 2% in both groups (the 1.02-scaled renders fail, checked below). To keep CI within 30
+// minutes the spp were halved where the test saw 1% with room to spare: bdpt on veach-mis (128
+// -> 64) and path and bdpt on both dining rooms (64 -> 32) still see 1% at these, except bdpt on
+// the area-light dining room's first group, which sees 2% (every case's seeds are fixed, so that
+// is what CI sees). living-room-2 keeps 64, which its
+// Tungsten check needs.
 uint32_t sppFor(const std::string& integrator, const BenchScene& scene) {
   if (integrator == "path" && (scene.key == "veach-ajar" || scene.key == "veach-bidir")) return 256;
-  if (integrator == "path") return scene.spp;
-  // bdpt sees 1% or less at these (1.005-1.01 on the Cornell box at 32 spp, veach-mis at 128).
+  const bool diningRoom = scene.key == "dining-room" || scene.key == "dining-room-arealight";
+  if (integrator == "path") return diningRoom ? 32 : scene.spp;
+  // bdpt sees 1% or less at these (1.005-1.01 on the Cornell box at 32 spp, veach-mis at 64).
   uint32_t spp = scene.spp;
   if (scene.key == "cornell-box" || scene.key == "veach-bidir") spp = 32;
+  if (integrator == "bdpt" && (diningRoom || scene.key == "veach-mis")) return spp / 2;
   return integrator == "pcbpt" ? std::max(16u, spp / 4) : spp;
 }
 
