@@ -96,6 +96,15 @@ int64_t Properties::getInt(const std::string& n, int64_t def) const {
   return e ? std::get<int64_t>(e->value) : def;
 }
 
+int Properties::getInt32(const std::string& n, int def, int64_t lo, int64_t hi) const {
+  const int64_t v = getInt(n, def);
+  lo = std::max<int64_t>(lo, INT32_MIN);
+  hi = std::min<int64_t>(hi, INT32_MAX);
+  if (v < lo || v > hi)
+    fail(n, "is " + std::to_string(v) + ", outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return int(v);
+}
+
 namespace {
 double numeric(const std::variant<bool, int64_t, double, std::string, Vec3, Transform, ObjectPtr>& v) {
   if (auto i = std::get_if<int64_t>(&v)) return double(*i);

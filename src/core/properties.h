@@ -2,6 +2,7 @@
 // report every key a plugin never looked at (Mitsuba 0.6 "unqueried attribute", here with
 // file:line). A value of the wrong type is a LoadError that names the key and its location.
 #pragma once
+#include <cstdint>
 #include "core/error.h"
 #include "core/math/transform.h"
 #include "core/math/vec.h"
@@ -52,6 +53,9 @@ class Properties {
   bool getBool(const std::string& name, bool def) const;
   int64_t getInt(const std::string& name) const;
   int64_t getInt(const std::string& name, int64_t def) const;
+  // The same, for parameters held in an int: a value outside [lo, hi] (by default, outside a
+  // 32-bit int) is an error at its location, checked before it is narrowed.
+  int getInt32(const std::string& name, int def, int64_t lo = INT32_MIN, int64_t hi = INT32_MAX) const;
   // Integers are accepted where floats are expected.
   float getFloat(const std::string& name) const;
   float getFloat(const std::string& name, float def) const;

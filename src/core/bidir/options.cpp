@@ -22,12 +22,12 @@ int BidirOptions::strategyImageLength() const {
 
 BidirOptions readBidirOptions(const Properties& props) {
   BidirOptions o;
-  o.maxDepth = int(props.getInt("maxDepth", -1));
-  o.rrDepth = int(props.getInt("rrDepth", 5));
+  o.maxDepth = props.getInt32("maxDepth", -1);
+  o.rrDepth = props.getInt32("rrDepth", 5);
   o.lightImage = props.getBool("lightImage", true);
   o.sampleDirect = props.getBool("sampleDirect", true);
   o.strategies = props.getBool("strategies", false);
-  o.strategyMaxDepth = int(props.getInt("strategyMaxDepth", 5));
+  o.strategyMaxDepth = props.getInt32("strategyMaxDepth", 5);
   o.innerOnly = props.getBool("inner", false);
   const std::string h = props.getString("misHeuristic", "balance");
   if (!parseMisHeuristic(h, o.heuristic))

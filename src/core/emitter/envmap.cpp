@@ -12,12 +12,7 @@ namespace {
 LatLongMap loadMap(const Properties& props) {
   const std::string path = resolvePath(props, "filename");
   const SourceLocation& where = props.location("filename");
-  Image image;
-  try {
-    image = readImage(path);
-  } catch (const LoadError& e) {
-    throw LoadError(where, e.what());
-  }
+  Image image = readSceneImage(path, where);
   const float gamma = props.getFloat("gamma", 0.f);
   if (!(gamma == 0.f || gamma == -1.f || gamma > 0.f))
     props.fail("gamma", "\"gamma\" must be positive, or -1 for sRGB");

@@ -13,6 +13,7 @@ class PointEmitter final : public Emitter {
     position_ = props.getTransform("toWorld", Transform()).point(Point3(0.f));
     position_ = props.getPoint("position", position_);
     intensity_ = props.getColor("intensity", Spectrum(1.f));
+    if (!isValidRadiance(intensity_)) props.fail("intensity", "\"intensity\" must be finite and not negative");
     samplingWeight_ = readSamplingWeight(props);
     flags_ = EmitterFlag::DeltaPosition;
   }

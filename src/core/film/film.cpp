@@ -45,14 +45,12 @@ void ImageBlock::put(const Point2& raster, const Spectrum& value) {
 Film::Film(const Properties& props) {
   typeName_ = props.pluginType();
   hdr_ = typeName_ != "ldrfilm";
-  size_.x = int(props.getInt("width", 768));
-  size_.y = int(props.getInt("height", 576));
-  if (size_.x <= 0 || size_.x > 65536) props.fail("width", "must be between 1 and 65536");
-  if (size_.y <= 0 || size_.y > 65536) props.fail("height", "must be between 1 and 65536");
-  cropOffset_ = Vec2i(int(props.getInt("cropOffsetX", 0)), int(props.getInt("cropOffsetY", 0)));
-  cropSize_ = Vec2i(int(props.getInt("cropWidth", size_.x)), int(props.getInt("cropHeight", size_.y)));
-  if (cropOffset_.x < 0 || cropOffset_.y < 0 || cropSize_.x <= 0 || cropSize_.y <= 0 ||
-      cropOffset_.x + cropSize_.x > size_.x || cropOffset_.y + cropSize_.y > size_.y)
+  size_.x = props.getInt32("width", 768, 1, 65536);
+  size_.y = props.getInt32("height", 576, 1, 65536);
+  cropOffset_ = Vec2i(props.getInt32("cropOffsetX", 0, 0, size_.x - 1), props.getInt32("cropOffsetY", 0, 0, size_.y - 1));
+  cropSize_ = Vec2i(props.getInt32("cropWidth", size_.x, 1, size_.x), props.getInt32("cropHeight", size_.y, 1, size_.y));
+  // Each part is within the film now, so these sums cannot overflow.
+  if (cropOffset_.x + cropSize_.x > size_.x || cropOffset_.y + cropSize_.y > size_.y)
     throw LoadError(props.location(), "the crop window lies outside the film");
   // Output-format keys: lightpath always writes float32 RGB EXR plus an sRGB PNG, so these
   // are read (and checked where it matters) but do not change the files.

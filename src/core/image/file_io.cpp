@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
+#include <filesystem>
 #include <cstring>
 #include <unistd.h>
 
@@ -16,6 +17,10 @@ std::string systemReason(int errorNumber) { return std::strerror(errorNumber); }
 }  // namespace
 
 std::vector<uint8_t> readFileBytes(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec) &&
+      !std::filesystem::is_directory(path, ec))  // a device or FIFO: endless or blocking reads
+    throw LoadError("cannot read image file '" + path + "': not a regular file (a device, pipe or socket)");
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (!file) throw LoadError("cannot open image file '" + path + "': " + systemReason(errno));
   std::vector<uint8_t> bytes;

@@ -2,6 +2,7 @@
 #include "core/image/image.h"
 #include "core/error.h"
 #include "core/image/image_io_internal.h"
+#include <algorithm>
 #include <cmath>
 
 namespace lp {
@@ -30,6 +31,25 @@ Image readImage(const std::string& path) {
     return image_io::readStbFile(path, extension);
   throw LoadError("cannot read image file '" + path + "': unknown extension '" + extension +
                   "' (supported: .exr, .png, .jpg, .jpeg, .hdr)");
+}
+
+Image readSceneImage(const std::string& path, const SourceLocation& where) {
+  Image image;
+  try {
+    image = readImage(path);
+  } catch (const LoadError& e) {
+    throw LoadError(where, e.what());
+  }
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    const float v = image.pixels[i];
+    if (!std::isfinite(v) || v < 0.f) {
+      const size_t texel = i / size_t(std::max(1, image.channels));
+      throw LoadError(where, "\"" + path + "\": texel (" + std::to_string(texel % size_t(image.width)) + ", " +
+                                 std::to_string(texel / size_t(image.width)) + ") is " + std::to_string(v) +
+                                 "; a texture or environment map needs finite, non-negative values");
+    }
+  }
+  return image;
 }
 
 void writeImage(const std::string& path, const Image& image, const ImageMetadata& metadata) {

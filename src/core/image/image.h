@@ -1,6 +1,7 @@
 // In-memory float images and their files: OpenEXR (float32, with metadata), PNG (sRGB,
 // tonemapped), and the texture formats (PNG, JPEG, EXR, Radiance HDR).
 #pragma once
+#include "core/error.h"
 #include "core/math/vec.h"
 #include <string>
 #include <utility>
@@ -27,6 +28,10 @@ using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
 // Reads .exr, .png, .jpg/.jpeg, .hdr (by extension, case-insensitive). Greyscale files give one
 // channel, RGBA four. Throws LoadError naming the file for a missing, unreadable or truncated file.
 Image readImage(const std::string& path);
+// An image a scene uses as a texture or an environment map: read as readImage does, every
+// failure a LoadError at `where` (the filename parameter), and a texel that is not finite or is
+// negative refused there too (it would turn into NaN or a silently wrong image later).
+Image readSceneImage(const std::string& path, const SourceLocation& where);
 
 // Writes float32 RGB (or the image's channels) with string attributes. The file is written to a
 // temporary name beside the target and renamed, so a half-written file never replaces a good one.

@@ -9,9 +9,11 @@ namespace {
 class IndependentSampler final : public Sampler {
  public:
   explicit IndependentSampler(const Properties& props) {
-    sampleCount_ = int(props.getInt("sampleCount", 4));
+    sampleCount_ = props.getInt32("sampleCount", 4);
     if (sampleCount_ <= 0) props.fail("sampleCount", "must be positive");
     seed_ = uint64_t(props.getInt("seed", 0));
+    // Negative seeds are refused as on the command line (--seed), not wrapped around.
+    if (props.getInt("seed", 0) < 0) props.fail("seed", "must not be negative");
   }
   std::unique_ptr<Sampler> clone() const override { return std::make_unique<IndependentSampler>(*this); }
   void startPixelSample(const Vec2i& pixel, uint32_t index) override {

@@ -47,10 +47,12 @@ float toUnit(uint32_t bits) { return std::min(float(bits >> 8) * 0x1p-24f, OneMi
 class SobolSampler final : public Sampler {
  public:
   explicit SobolSampler(const Properties& props) {
-    sampleCount_ = int(props.getInt("sampleCount", 4));
+    sampleCount_ = props.getInt32("sampleCount", 4);
     if (sampleCount_ <= 0) props.fail("sampleCount", "must be positive");
     props.markRead("scramble");
     seed_ = uint64_t(props.getInt("seed", 0));
+    // Negative seeds are refused as on the command line (--seed), not wrapped around.
+    if (props.getInt("seed", 0) < 0) props.fail("seed", "must not be negative");
   }
   std::unique_ptr<Sampler> clone() const override { return std::make_unique<SobolSampler>(*this); }
   void startPixelSample(const Vec2i& pixel, uint32_t index) override {

@@ -34,12 +34,7 @@ class BitmapTexture final : public Texture {
   explicit BitmapTexture(const Properties& props) {
     filename_ = resolvePath(props, "filename");
     const SourceLocation& where = props.location("filename");
-    Image image;
-    try {
-      image = readImage(filename_);
-    } catch (const LoadError& e) {
-      throw LoadError(where, e.what());
-    }
+    Image image = readSceneImage(filename_, where);
     if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4)
       throw LoadError(where, "\"" + filename_ + "\" has " + std::to_string(image.channels) +
                                  " channels; a bitmap texture needs 1 to 4");

@@ -15,7 +15,7 @@ class ScaleTexture final : public Texture {
       throw LoadError(props.location(), "the scale texture takes one nested texture, but " +
                                             std::to_string(nested.size()) + " are given");
     if (!nested.empty()) nested_ = std::dynamic_pointer_cast<const Texture>(nested.front());
-    else if (props.has("value")) nested_ = std::make_shared<ConstantTexture>(props.getColor("value"));
+    else if (props.has("value")) nested_ = getTexture(props, "value");  // checked as every constant texture
     else throw LoadError(props.location(), "the scale texture needs a nested texture (or a \"value\")");
     scale_ = props.getColor("scale", Spectrum(1.f));  // a float becomes grey
     if (!isValidRadiance(scale_)) props.fail("scale", "\"scale\" must be finite and not negative");

@@ -1,4 +1,5 @@
 #include "core/texture/texture.h"
+#include <cmath>
 #include <sstream>
 
 namespace lp {
@@ -14,7 +15,13 @@ TexturePtr getTexture(const Properties& props, const std::string& name) {
     auto tex = props.getObjectAs<Texture>(name);
     return tex;
   }
-  return std::make_shared<ConstantTexture>(props.getColor(name));
+  // Every texture parameter is a non-negative quantity (radiance, reflectance, roughness,
+  // opacity): a negative or non-finite constant would be dropped sample by sample or turn into
+  // NaN later, a silently wrong image, so it is refused here, at its line.
+  const Spectrum v = props.getColor(name);
+  for (int c = 0; c < 3; ++c)
+    if (!(v[c] >= 0.f) || !std::isfinite(v[c])) props.fail(name, "must be finite and not negative");
+  return std::make_shared<ConstantTexture>(v);
 }
 
 TexturePtr getTexture(const Properties& props, const std::string& name, const Spectrum& def) {

@@ -65,6 +65,12 @@ std::string Element::substitute(const char* attrName, const std::string& raw) co
       failAt(attrName, "attribute " + std::string(attrName) + "=\"" + raw + "\" of " + describe() +
                            " uses the undefined parameter $" + key + " (define it with <default name=\"" + key +
                            "\" value=\"...\"/> or -D " + key + "=...)");
+    // A value made of parameters made of parameters grows geometrically (ten uses a level is
+    // 10^8 characters at eight levels): a cap far above any real value stops it early.
+    constexpr size_t MaxSubstituted = size_t(1) << 20;
+    if (out.size() + it->second.size() > MaxSubstituted)
+      failAt(attrName, "attribute " + std::string(attrName) + " of " + describe() +
+                           " grows beyond 1 MiB when its parameters are substituted");
     out += it->second;
     i = j;
   }
@@ -85,7 +91,7 @@ std::string Element::attribute(const char* name, const std::string& fallback) co
 double Element::number(const char* name) const {
   const std::string text = attribute(name);
   const auto v = parseDouble(text);
-  if (!v) failAt(name, "attribute " + std::string(name) + "=\"" + text + "\" of " + describe() + " is not a number");
+  if (!v) failAt(name, "attribute " + std::string(name) + "=\"" + text + "\" of " + describe() + " is not a finite number");
   return *v;
 }
 
@@ -101,7 +107,7 @@ int64_t Element::integer(const char* name) const {
 std::vector<double> Element::numbers(const char* name, std::initializer_list<size_t> counts) const {
   const std::string text = attribute(name);
   const auto v = parseNumberList(text);
-  if (!v) failAt(name, "attribute " + std::string(name) + "=\"" + text + "\" of " + describe() + " is not a list of numbers");
+  if (!v) failAt(name, "attribute " + std::string(name) + "=\"" + text + "\" of " + describe() + " is not a list of finite numbers");
   for (size_t c : counts)
     if (v->size() == c) return *v;
   failAt(name, "attribute " + std::string(name) + "=\"" + text + "\" of " + describe() + " has " +

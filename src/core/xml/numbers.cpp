@@ -1,5 +1,6 @@
 #include "core/xml/numbers.h"
 #include <charconv>
+#include <cfloat>
 #include <cmath>
 
 namespace lp::xml {
@@ -21,7 +22,9 @@ std::optional<double> parseDouble(std::string_view text) {
   if (s.empty() || s.front() == '+') return std::nullopt;
   double value = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (ec != std::errc() || end != s.data() + s.size() || std::isnan(value)) return std::nullopt;
+  // Everything downstream is a 32-bit float: NaN, inf and magnitudes beyond the largest float
+  // (which would become inf on conversion) are refused here, once for every scene number.
+  if (ec != std::errc() || end != s.data() + s.size() || !(std::abs(value) <= double(FLT_MAX))) return std::nullopt;
   return value;
 }
 

@@ -2,6 +2,7 @@
 #include "core/log.h"
 #include "core/xml/values.h"
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <regex>
 
@@ -44,10 +45,25 @@ XmlNodePtr SceneReader::read(const SourceText& source) {
   includeStack_.push_back(canonicalKey(source.path()));
   readDocument(source, *scene);
   includeStack_.pop_back();
+  // A -D the scene never uses is almost always a typo (-D sp=16): say so instead of ignoring it.
+  for (const auto& [name, value] : fromCommandLine_)
+    if (!usesParameter_(name))
+      logWarning(scene->location, "-D " + name + "=" + value + " is not used: no file of the scene refers to $" + name);
   return scene;
 }
 
+bool SceneReader::usesParameter_(const std::string& name) const {
+  const std::string needle = "$" + name;
+  for (const std::string& text : textsRead_)
+    for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) {
+      const size_t end = at + needle.size();
+      if (end == text.size() || !(std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '_')) return true;
+    }
+  return false;
+}
+
 void SceneReader::readDocument(const SourceText& source, XmlNode& scene) {
+  textsRead_.push_back(source.text());
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_buffer(source.text().data(), source.text().size());
   if (!parsed)
@@ -101,6 +117,15 @@ void SceneReader::readChildren(const Element& parent, XmlNode& node) {
 }
 
 XmlNodePtr SceneReader::readObject(const Element& e) {
+  // Real scenes nest objects a few levels deep (a bsdf in a twosided in a shape); far deeper
+  // nesting is a hostile or broken file, refused before the recursion exhausts the stack.
+  constexpr int MaxObjectDepth = 64;
+  struct Depth {
+    int& d;
+    ~Depth() { --d; }
+  } depth{++objectDepth_};
+  if (objectDepth_ > MaxObjectDepth)
+    e.fail(e.describe() + " is nested more than " + std::to_string(MaxObjectDepth) + " objects deep");
   e.allowAttributes({"type", "id", "name"});
   auto node = std::make_shared<XmlNode>();
   node->tag = e.tag();

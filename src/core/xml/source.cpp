@@ -20,6 +20,8 @@ SourceText SourceText::fromFile(const std::string& path, const SourceLocation& r
   std::error_code ec;
   if (!fs::exists(path, ec)) throw LoadError(requestedAt, "scene file \"" + path + "\" does not exist");
   if (fs::is_directory(path, ec)) throw LoadError(requestedAt, "scene file \"" + path + "\" is a directory");
+  if (!fs::is_regular_file(path, ec))  // a device or FIFO would read forever or block in open()
+    throw LoadError(requestedAt, "scene file \"" + path + "\" is not a regular file (a device, pipe or socket)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LoadError(requestedAt, "cannot open scene file \"" + path + "\": " + std::strerror(errno));
   std::ostringstream buffer;

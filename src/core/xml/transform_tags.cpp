@@ -1,7 +1,9 @@
 // <transform> children: translate, rotate, scale, matrix, lookat. Mitsuba 0.6 applies each
 // operation after the ones before it, so the result is T = op_n * ... * op_2 * op_1.
 #include "core/xml/values.h"
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace lp::xml {
 
@@ -65,9 +67,35 @@ Transform readLookAt(const Element& e) {
   const Vec3 dir = glm::normalize(forward);
   const Vec3 up = e.has("up") ? e.vector3("up") : defaultUp(dir);
   const Vec3 side = glm::cross(up, dir);
-  if (glm::dot(side, side) < 1e-12f * glm::dot(up, up))
+  // Written so that a zero up (0 < 0 is false) and a non-finite one fail too.
+  if (!(glm::dot(side, side) > 1e-12f * glm::dot(up, up)))
     e.failAt("up", e.describe() + ": up is zero or parallel to the view direction");
   return Transform::lookAt(origin, target, up);
+}
+// The whole transform, checked once it is complete (each operation alone can be fine while
+// their product is not: two scales of 1e-30 underflow to a singular matrix): finite entries, an
+// invertible linear part, and a condition number (infinity norm) within what 32-bit floats
+// resolve, so that the inverse, which normals and sensors use, is meaningful.
+void checkComplete(const Element& e, const Transform& t) {
+  const glm::mat4& m = t.matrix();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) e.fail(e.describe() + " is not finite (its operations overflow a 32-bit float)");
+  const glm::dmat3 linear = glm::dmat3(glm::dmat4(m));
+  const double det = glm::determinant(linear);
+  auto normInf = [](const glm::dmat3& a) {
+    double n = 0;
+    for (int r = 0; r < 3; ++r) n = std::max(n, std::abs(a[0][r]) + std::abs(a[1][r]) + std::abs(a[2][r]));
+    return n;
+  };
+  const double n = normInf(linear);
+  // |det| against the norm cubed: a scale-free test for a singular (or underflowed) matrix.
+  if (!(std::abs(det) > 1e-21 * n * n * n) || !(n > 1e-30))
+    e.fail(e.describe() + " is singular (it collapses space onto a plane, a line or a point)");
+  const double condition = n * normInf(glm::inverse(linear));
+  if (!(condition <= 1e7))
+    e.fail(e.describe() + " is too badly conditioned for 32-bit floats (condition number " + std::to_string(condition) +
+           ", at most 1e7)");
 }
 }  // namespace
 
@@ -93,6 +121,7 @@ Transform readTransform(const Element& transformElement) {
     }
     result = op * result;
   }
+  checkComplete(transformElement, result);
   return result;
 }
 

@@ -1,3 +1,4 @@
+#include <cmath>
 #include "core/xml/values.h"
 #include "core/xml/color.h"
 #include "core/xml/numbers.h"
@@ -66,7 +67,12 @@ Spectrum readBlackbody(const Element& e) {
   if (!kelvin || *kelvin <= 0)
     e.failAt("temperature", "attribute temperature=\"" + e.attribute("temperature") + "\" of " + e.describe() +
                                 " is not a positive temperature in Kelvin");
-  return blackbodyToLinearRgb(*kelvin, e.number("scale", 1.0));
+  const double scale = e.number("scale", 1.0);
+  if (!(scale >= 0.0)) e.failAt("scale", e.describe() + " has a negative scale");
+  const Spectrum rgb = blackbodyToLinearRgb(*kelvin, scale);
+  if (!std::isfinite(rgb.x) || !std::isfinite(rgb.y) || !std::isfinite(rgb.z))
+    e.fail(e.describe() + " is brighter than a 32-bit float holds");
+  return rgb;
 }
 
 // <point>/<vector>: x, y, z attributes (each 0 when absent) or value="x, y, z".

@@ -110,8 +110,9 @@ TEST_F(LightpathOutput, TimeLimitImageEqualsARenderOfTheSamePassCount) {
 
 TEST_F(LightpathOutput, OverflowingRadianceIsReportedAndTheFileHasOnlyFinitePixels) {
   const std::string exr = (dir_ / "inf.exr").string();
-  // 1e39 overflows float: the light's radiance is +Inf.
-  ASSERT_EQ(run("-z --spp 2 -D radiance=1e39 -D width=16 -D height=16 -o " + exr + " " + scene_), 0) << err_;
+  // 1e30 x 1e30 overflows float: the light's radiance is +Inf when it is evaluated.
+  ASSERT_EQ(run("-z --spp 2 -D radiance=1e30 -D radianceScale=1e30 -D width=16 -D height=16 -o " + exr + " " + scene_), 0)
+      << err_;
   const std::string invalid = lookup(lp::readEXRMetadata(exr), "lightpath.invalidSamples");
   std::printf("  lightpath.invalidSamples = %s\n", invalid.c_str());
   ASSERT_NE(invalid, "<absent>");

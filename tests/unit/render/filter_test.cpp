@@ -54,6 +54,20 @@ TEST(RFilter, TentAndBoxTakeTheirRadius) {
   EXPECT_THROW(makeFilter("tent", "radius", 0.0), lp::LoadError);
 }
 
+// Radii that would catch no sample (a black image) or splat each over tens of thousands of
+// pixels are refused: the support must lie in [0.5, 8] pixels.
+TEST(RFilter, RadiiOutsideHalfAPixelToEightAreRefused) {
+  for (double r : {1e-30, 0.49, 8.01, 300.0, 1e6}) {
+    EXPECT_THROW(makeFilter("box", "radius", r), lp::LoadError) << r;
+    EXPECT_THROW(makeFilter("tent", "radius", r), lp::LoadError) << r;
+  }
+  EXPECT_THROW(makeFilter("gaussian", "stddev", 0.1), lp::LoadError);
+  EXPECT_THROW(makeFilter("gaussian", "stddev", 2.5), lp::LoadError);
+  EXPECT_NO_THROW(makeFilter("box", "radius", 0.5));
+  EXPECT_NO_THROW(makeFilter("tent", "radius", 8.0));
+  EXPECT_NO_THROW(makeFilter("gaussian", "stddev", 2.0));
+}
+
 TEST(RFilter, BoxOfRadiusOneAndAHalfSpreadsASampleOverThreeByThreePixels) {
   lp::Properties fp("hdrfilm");
   fp.setInt("width", 7);

@@ -1,5 +1,6 @@
 // Invalid radiance (NaN, Inf, negative) never reaches the film: the SampleSink drops and counts
-// it, and a render whose emitter radiance overflows to Inf reports it and writes finite pixels.
+// it, and a render whose emitter radiance overflows to Inf (two finite factors whose product is
+// not) reports it and writes finite pixels.
 #include "common/render.h"
 #include "core/integrator/integrator.h"
 #include "core/plugin/plugin.h"
@@ -82,8 +83,9 @@ TEST(SampleSink, SplatsCarryTheFilmsLightImageScaleAndPixelSamplesDoNot) {
 
 TEST(SampleSink, OverflowingEmitterRadianceIsReportedAndThePixelsStayFinite) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
-  // 1e39 is beyond float's range (3.4e38): the radiance becomes +Inf when it is stored.
-  auto scene = lptest::buildFromXml(lptest::litRoomXml(), {{"radiance", "1e39"}, {"width", "16"}, {"height", "16"}});
+  // 1e30 x 1e30 is beyond float's range (3.4e38): the radiance becomes +Inf when it is evaluated.
+  auto scene = lptest::buildFromXml(lptest::litRoomXml(),
+                                    {{"radiance", "1e30"}, {"radianceScale", "1e30"}, {"width", "16"}, {"height", "16"}});
   scene->sensor().sampler().setSampleCount(2);
   lp::RenderOptions ro;
   ro.progress = false;
@@ -100,7 +102,8 @@ TEST(SampleSink, OverflowingEmitterRadianceIsReportedAndThePixelsStayFinite) {
 // same render: invalid samples cannot pass unnoticed.
 TEST(SampleSink, TheTestsRenderHelperFailsARenderWithInvalidSamples) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
-  auto scene = lptest::buildFromXml(lptest::litRoomXml(), {{"radiance", "1e39"}, {"width", "8"}, {"height", "8"}});
+  auto scene = lptest::buildFromXml(lptest::litRoomXml(),
+                                    {{"radiance", "1e30"}, {"radianceScale", "1e30"}, {"width", "8"}, {"height", "8"}});
   scene->sensor().sampler().setSampleCount(1);
   lp::RenderOptions ro;
   ro.progress = false;

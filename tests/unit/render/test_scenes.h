@@ -10,11 +10,14 @@
 namespace lptest {
 
 // Parameters (as <default>s, so -D or Defines can change them): hide (boolean), radiance,
-// spp, width, height, seed.
+// radianceScale, spp, width, height, seed. The light's radiance is radiance x radianceScale,
+// formed when the light is evaluated: radiance=1e30 radianceScale=1e30 is two finite inputs whose
+// product overflows to Inf during the render (Inf itself is refused when the scene loads).
 inline std::string litRoomXml() {
   return R"(<scene version="0.6.0">
   <default name="hide" value="false"/>
   <default name="radiance" value="10"/>
+  <default name="radianceScale" value="1"/>
   <default name="spp" value="4"/>
   <default name="width" value="32"/>
   <default name="height" value="32"/>
@@ -35,7 +38,8 @@ inline std::string litRoomXml() {
   <shape type="rectangle"> <!-- light, normal -y, black so that it reflects nothing -->
     <transform name="toWorld"><scale value="0.5"/><rotate x="1" angle="90"/><translate y="0.8"/></transform>
     <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
-    <emitter type="area"><rgb name="radiance" value="$radiance"/></emitter>
+    <emitter type="area"><texture type="scale" name="radiance"><float name="scale" value="$radianceScale"/>
+      <rgb name="value" value="$radiance"/></texture></emitter>
   </shape>
 </scene>
 )";

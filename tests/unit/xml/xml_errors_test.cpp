@@ -13,10 +13,10 @@ void parseInBsdf(const std::string& tag) { parseSnippet("<bsdf type=\"diffuse\">
 TEST(XmlErrors, GarbageNumbersNameTagAttributeAndPosition) {
   // "  <float name="a" " is 18 characters, so value= starts in column 19.
   EXPECT_LOAD_ERROR(parseInBsdf(R"(<float name="a" value="1.5abc"/>)"), "mem.xml:3:19",
-                    "attribute value=\"1.5abc\" of <float name=\"a\"> is not a number");
+                    "attribute value=\"1.5abc\" of <float name=\"a\"> is not a finite number");
   EXPECT_LOAD_ERROR(parseInBsdf(R"(<float name="a" value=""/>)"), "mem.xml:3:19",
-                    "value=\"\" of <float name=\"a\"> is not a number");
-  EXPECT_LOAD_ERROR(parseInBsdf(R"(<float name="a" value="nan"/>)"), "mem.xml:3:19", "is not a number");
+                    "value=\"\" of <float name=\"a\"> is not a finite number");
+  EXPECT_LOAD_ERROR(parseInBsdf(R"(<float name="a" value="nan"/>)"), "mem.xml:3:19", "is not a finite number");
   EXPECT_LOAD_ERROR(parseInBsdf(R"(<integer name="a" value="1.5"/>)"), "mem.xml:3:21",
                     "value=\"1.5\" of <integer name=\"a\"> is not an integer");
   EXPECT_LOAD_ERROR(parseInBsdf(R"(<integer name="a" value="12 monkeys"/>)"), "mem.xml:3:21", "is not an integer");
@@ -27,12 +27,12 @@ TEST(XmlErrors, GarbageNumbersNameTagAttributeAndPosition) {
 TEST(XmlErrors, BadColoursAndTriples) {
   EXPECT_LOAD_ERROR(parseInBsdf(R"(<rgb name="a" value="1, 2"/>)"), "mem.xml:3:17",
                     "value=\"1, 2\" of <rgb name=\"a\"> has 2 numbers, expected 1 or 3");
-  EXPECT_LOAD_ERROR(parseInBsdf(R"(<rgb name="a" value="0.1 0.2 x"/>)"), "mem.xml:3:17", "is not a list of numbers");
-  EXPECT_LOAD_ERROR(parseInBsdf(R"(<srgb name="a" value="0.1,,0.2"/>)"), "mem.xml:3:18", "is not a list of numbers");
-  EXPECT_LOAD_ERROR(parseInBsdf(R"(<rgb name="a" value="#12345g"/>)"), "mem.xml:3:17", "is not a list of numbers");
+  EXPECT_LOAD_ERROR(parseInBsdf(R"(<rgb name="a" value="0.1 0.2 x"/>)"), "mem.xml:3:17", "is not a list of finite numbers");
+  EXPECT_LOAD_ERROR(parseInBsdf(R"(<srgb name="a" value="0.1,,0.2"/>)"), "mem.xml:3:18", "is not a list of finite numbers");
+  EXPECT_LOAD_ERROR(parseInBsdf(R"(<rgb name="a" value="#12345g"/>)"), "mem.xml:3:17", "is not a list of finite numbers");
   // "  <point name="p" x="1" " is 24 characters.
   EXPECT_LOAD_ERROR(parseInBsdf(R"(<point name="p" x="1" y="abc"/>)"), "mem.xml:3:25",
-                    "attribute y=\"abc\" of <point name=\"p\"> is not a number");
+                    "attribute y=\"abc\" of <point name=\"p\"> is not a finite number");
   EXPECT_LOAD_ERROR(parseInBsdf(R"(<vector name="v" value="1 2"/>)"), "mem.xml:3:20", "has 2 numbers, expected 3");
   EXPECT_LOAD_ERROR(parseInBsdf(R"(<spectrum name="s" value="500:x, 600:1"/>)"), "mem.xml:3:22",
                     "\"500:x\" is not a wavelength:value pair");

@@ -77,7 +77,7 @@ TEST(XmlInclude, ErrorsInsideIncludedFilesPointIntoThem) {
   dir.write("inc.xml", "<scene version=\"0.6.0\">\n\n<float name=\"x\" value=\"one\"/></scene>");
   dir.write("old.xml", "<scene version=\"0.3.0\"/>");
   const std::string main = dir.write("main.xml", "<scene version=\"0.6.0\"><include filename=\"inc.xml\"/></scene>");
-  EXPECT_LOAD_ERROR(parseSceneFile(main), dir.path("inc.xml") + ":3:17", "is not a number");
+  EXPECT_LOAD_ERROR(parseSceneFile(main), dir.path("inc.xml") + ":3:17", "is not a finite number");
   const std::string old = dir.write("main2.xml", "<scene version=\"0.6.0\"><include filename=\"old.xml\"/></scene>");
   EXPECT_LOAD_ERROR(parseSceneFile(old), dir.path("old.xml") + ":1:8", "\"0.3.0\" is not supported");
   EXPECT_LOAD_ERROR(parseSceneString("<scene version=\"0.6.0\"><shape type=\"cube\"><include filename=\"inc.xml\"/></shape></scene>",

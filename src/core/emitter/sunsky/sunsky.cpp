@@ -37,7 +37,7 @@ SunSkySettings readSettings(const Properties& props) {
     props.fail("albedo", "\"albedo\" must lie in [0, 1]");
   s.stretch = props.getFloat("stretch", 1.f);
   if (!(s.stretch >= 1.0 && s.stretch <= 2.0)) props.fail("stretch", "\"stretch\" must lie in [1, 2]");
-  s.resolution = int(props.getInt("resolution", 512));
+  s.resolution = props.getInt32("resolution", 512);
   if (s.resolution < 8 || s.resolution > 16384 || s.resolution % 2 != 0)
     props.fail("resolution", "\"resolution\" must be an even number in [8, 16384]");
   const float scale = props.getFloat("scale", 1.f);
@@ -68,9 +68,9 @@ SunSkySettings readSettings(const Properties& props) {
     if (s.sun.azimuth < 0) s.sun.azimuth += 2.0 * M_PI;
   } else {
     DateTimePlace w;
-    w.year = int(props.getInt("year", 2010));
-    w.month = int(props.getInt("month", 7));
-    w.day = int(props.getInt("day", 10));
+    w.year = props.getInt32("year", 2010);
+    w.month = props.getInt32("month", 7);
+    w.day = props.getInt32("day", 10);
     w.hour = props.getFloat("hour", 15.f);
     w.minute = props.getFloat("minute", 0.f);
     w.second = props.getFloat("second", 0.f);

@@ -20,8 +20,8 @@ float powerHeuristic(float a, float b) {
 class PathTracer final : public Integrator {
  public:
   explicit PathTracer(const Properties& props) {
-    maxDepth_ = int(props.getInt("maxDepth", -1));
-    rrDepth_ = int(props.getInt("rrDepth", 5));
+    maxDepth_ = props.getInt32("maxDepth", -1);
+    rrDepth_ = props.getInt32("rrDepth", 5);
     strictNormals_ = props.getBool("strictNormals", false);
     hideEmitters_ = props.getBool("hideEmitters", false);
     if (maxDepth_ < -1 || maxDepth_ == 0) props.fail("maxDepth", "must be -1 (unbounded) or at least 1");

@@ -23,10 +23,10 @@ class ProbabilisticConnections final : public Integrator {
  public:
   explicit ProbabilisticConnections(const Properties& props) : options_(bidir::readBidirOptions(props)) {
     cache::CacheSettings& c = settings_;
-    c.emitterPaths = int(props.getInt("emitterPaths", 100));
-    connections_ = int(props.getInt("connections", 10));
+    c.emitterPaths = props.getInt32("emitterPaths", 100);
+    connections_ = props.getInt32("connections", 10);
     c.cacheRatio = props.getFloat("cacheRatio", 0.04f);
-    c.knn = int(props.getInt("knn", 6));
+    c.knn = props.getInt32("knn", 6);
     c.uniformShare = props.getFloat("uniformShare", 0.25f);
     c.recordBsdf = props.getBool("recordBsdf", false);
     const std::string interpolation = props.getString("interpolation", "equal");
