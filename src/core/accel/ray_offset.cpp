@@ -1,4 +1,7 @@
 #include "core/accel/ray_offset.h"
+#include <algorithm>
+#include <cmath>
+#include <atomic>
 #include <cstring>
 
 namespace lp {
@@ -8,6 +11,8 @@ namespace {
 constexpr float kOrigin = 1.f / 32.f;
 constexpr float kFloatScale = 1.f / 65536.f;
 constexpr float kIntScale = 256.f;
+
+std::atomic<float> offsetScale{1.f};
 
 float shiftUlps(float v, int ulps) {
   int32_t bits;
@@ -19,13 +24,20 @@ float shiftUlps(float v, int ulps) {
 }
 }  // namespace
 
+void setRayOffsetScale(float largestCoordinate) {
+  const float s = std::isfinite(largestCoordinate) ? largestCoordinate : 1.f;
+  offsetScale.store(std::clamp(s, 1e-30f, 1.f), std::memory_order_relaxed);
+}
+
 Point3 offsetRayOrigin(const Point3& p, const Normal3& ngIn, const Vec3& d) {
   if (ngIn == Normal3(0.f)) return p;
   const Normal3 n = glm::dot(ngIn, d) < 0.f ? -ngIn : ngIn;
+  const float scale = offsetScale.load(std::memory_order_relaxed);
+  const float origin = kOrigin * scale, floatScale = kFloatScale * scale;
   Point3 out;
   for (int i = 0; i < 3; ++i) {
     const int ofi = int(kIntScale * n[i]);
-    out[i] = std::abs(p[i]) < kOrigin ? p[i] + kFloatScale * n[i] : shiftUlps(p[i], ofi);
+    out[i] = std::abs(p[i]) < origin ? p[i] + floatScale * n[i] : shiftUlps(p[i], ofi);
   }
   return out;
 }

@@ -8,6 +8,14 @@
 
 namespace lp {
 
+// The scene's size, set by the scene when it is built: the method's two constants (the region
+// near the origin where a fixed offset replaces the ulp shift, and that offset) are absolute
+// lengths meant for scenes of unit size or larger, so a smaller scene (the Cornell box scaled
+// by 1e-4 has an offset of 8% of its size, and bdpt renders it 6.5% dark) scales them by its
+// largest coordinate. Scenes of size 1 or more keep them as they are. Process-wide: the scene
+// being rendered sets it (one scene renders at a time).
+void setRayOffsetScale(float largestCoordinate);
+
 // p moved off the surface with normal ng, to the side that direction d leaves towards.
 Point3 offsetRayOrigin(const Point3& p, const Normal3& ng, const Vec3& d);
 

@@ -1,12 +1,18 @@
 #include "core/scene/scene.h"
+#include "core/accel/ray_offset.h"
 #include "core/bsdf/bsdf.h"
+#include "core/log.h"
 #include "core/plugin/plugin.h"
+#include <algorithm>
 #include <sstream>
 
 namespace lp {
 
 Scene::Scene(const Properties& props) {
-  for (auto& o : props.children(ObjectKind::Shape)) shapes_.push_back(std::dynamic_pointer_cast<Shape>(o));
+  for (auto& o : props.children(ObjectKind::Shape)) {
+    auto shape = std::dynamic_pointer_cast<Shape>(o);
+    if (!shape->empty()) shapes_.push_back(shape);  // an empty shape (and its emitter) is left out
+  }
   for (auto& o : props.children(ObjectKind::Emitter)) emitters_.push_back(std::dynamic_pointer_cast<Emitter>(o));
   // Top-level BSDFs and textures exist only to be referenced; reading them marks them used.
   props.children(ObjectKind::BSDF);
@@ -32,6 +38,7 @@ Scene::Scene(const Properties& props) {
   }
   for (auto& shape : shapes_)
     if (shape->emitterPtr()) emitters_.push_back(shape->emitterPtr());
+  if (emitters_.empty()) logWarning(props.location(), "the scene has no emitter: the image will be black");
 
   Point3 lo(Infinity), hi(-Infinity);
   for (auto& shape : shapes_) {
@@ -43,6 +50,8 @@ Scene::Scene(const Properties& props) {
   const Point3 cam = sensor_->position();
   lo = glm::min(lo, cam);
   hi = glm::max(hi, cam);
+  setRayOffsetScale(std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y),
+                              std::abs(hi.z)}));
   center_ = 0.5f * (lo + hi);
   radius_ = std::max(1e-3f, 0.5f * glm::length(hi - lo));
 

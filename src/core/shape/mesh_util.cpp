@@ -203,7 +203,15 @@ void finishMeshFromFile(const Properties& props, const std::string& path, Triang
     failMeshFile(props, path, "internal error: position ids do not match the vertices");
   const size_t dropped = dropDegenerateTriangles(mesh);
   if (dropped > 0) logDebug(path + ": dropped " + std::to_string(dropped) + " degenerate triangles");
-  if (mesh.triangleCount() == 0) failMeshFile(props, path, "the file contains no triangles with a positive area");
+  if (mesh.triangleCount() == 0) {
+    // Real scenes hold such files (one of Bitterli's has 20 meshes whose vertices lie on a line);
+    // Mitsuba renders them as nothing, and so does lightpath, after saying so once per file.
+    SourceLocation where = props.location("filename");
+    if (!where.valid()) where = props.location();
+    logWarning(where, path + ": no triangle has a positive area; the shape is skipped");
+    mesh.normals.clear();
+    return;
+  }
 
   const bool faceNormals = props.getBool("faceNormals", false);
   const bool creases = props.has("maxSmoothAngle");

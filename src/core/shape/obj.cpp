@@ -5,7 +5,9 @@
 #include "core/shape/mesh_util.h"
 #include "core/xml/paths.h"
 #include <tiny_obj_loader.h>
-#include <fstream>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
 #include <unordered_map>
 
 namespace lp {
@@ -26,6 +28,39 @@ struct CornerKeyHash {
   }
 };
 
+// tinyobjloader reads a coordinate it cannot parse ("abc", "nan") as 0, so a broken file would
+// load as a wrong mesh. Every number of the v, vn and vt lines is checked here first: each
+// token must be a finite number that a 32-bit float holds.
+void checkVertexLines(const Properties& props, const std::string& path, const std::string& text) {
+  size_t lineNumber = 0;
+  for (size_t start = 0; start < text.size();) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    ++lineNumber;
+    const char* p = text.data() + start;
+    const char* stop = text.data() + end;
+    while (p < stop && (*p == ' ' || *p == '\t')) ++p;
+    const bool vertexLine = stop - p > 2 && p[0] == 'v' && (p[1] == ' ' || p[1] == '\t' ||
+                                                            ((p[1] == 'n' || p[1] == 't') && (p[2] == ' ' || p[2] == '\t')));
+    if (vertexLine) {
+      p += p[1] == ' ' || p[1] == '\t' ? 1 : 2;
+      for (;;) {
+        while (p < stop && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+        if (p >= stop) break;
+        const char* tokenEnd = p;
+        while (tokenEnd < stop && *tokenEnd != ' ' && *tokenEnd != '\t' && *tokenEnd != '\r') ++tokenEnd;
+        const std::string token(p, tokenEnd);
+        char* parsedEnd = nullptr;
+        const double v = std::strtod(token.c_str(), &parsedEnd);
+        if (parsedEnd != token.c_str() + token.size() || !(std::abs(v) <= 3.4028234663852886e38))
+          failMeshFile(props, path, "line " + std::to_string(lineNumber) + ": \"" + token + "\" is not a finite number");
+        p = tokenEnd;
+      }
+    }
+    start = end + 1;
+  }
+}
+
 std::string indexError(const char* what, int index, size_t available) {
   // tinyobjloader has already turned 1-based and negative (relative) indices into 0-based ones.
   return std::string("a face refers to ") + what + " " + std::to_string(int64_t(index) + 1) + " (1-based), but the file defines " +
@@ -40,8 +75,9 @@ TriangleMesh loadObj(const Properties& props) {
   props.markRead("collapse");
   props.markRead("loadMaterials");
 
-  std::ifstream in(path);
-  if (!in) failMeshFile(props, path, "cannot open the file");
+  const std::string text = readMeshFile(props, path);
+  checkVertexLines(props, path, text);
+  std::istringstream in(text);
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;

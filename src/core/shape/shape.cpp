@@ -69,7 +69,9 @@ MeshShape::MeshShape(const Properties& props, TriangleMesh m, const std::string&
   }
   triangleAreas_.build(areas);
   area_ = float(triangleAreas_.total());
-  if (mesh_.triangleCount() == 0 || !(area_ > 0.f))
+  // A file without a triangle of positive area was reported by its loader and is skipped
+  // (empty()); triangles whose area is lost only here came from a degenerate toWorld.
+  if (mesh_.triangleCount() > 0 && !(area_ > 0.f))
     throw LoadError(props.location(), typeName + " shape has no triangles with a positive area");
 }
 

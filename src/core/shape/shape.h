@@ -42,6 +42,9 @@ class Shape : public Object {
   virtual Geometry geometry() const = 0;
   // Triangles in world space (Geometry::Triangles only).
   virtual const TriangleMesh* mesh() const { return nullptr; }
+  // A shape with nothing to render (a mesh file whose triangles all have zero area): the scene
+  // leaves it out, with its emitter. Its loader has said so.
+  virtual bool empty() const { return false; }
   // Analytic shapes: nearest hit with ray.tMin < t < ray.tMax; fills t and the surface uv.
   virtual bool intersect(const Ray& ray, float& t, Point2& uv) const { return false; }
   // World-space bounds (analytic shapes).
@@ -91,6 +94,7 @@ class MeshShape : public Shape {
   void bounds(Point3& lo, Point3& hi) const override;
   void fillInteraction(const Ray& ray, float t, uint32_t prim, const Point2& b, SurfaceInteraction& si) const override;
   float area() const override { return area_; }
+  bool empty() const override { return mesh_.triangleCount() == 0; }
   void samplePosition(const Point2& u, PositionSample& ps) const override;
   std::string toString() const override;
 

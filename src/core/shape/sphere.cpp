@@ -1,6 +1,7 @@
 // `sphere`: an analytic sphere (exact area and silhouette, which matters for small bright
 // sphere lights such as Veach's MIS scene). Direct sampling picks directions uniformly in the
 // cone the sphere subtends (PBRT 3rd ed., 14.2.2).
+#include <algorithm>
 #include "core/math/warp.h"
 #include "core/plugin/builtin.h"
 #include "core/shape/shape.h"
@@ -77,35 +78,41 @@ class SphereShape final : public Shape {
     ps.pdf = 1.f / area();
   }
 
+  // The cone's height 1 - cos(theta_max) = sin^2 / (1 + cos), exact for a sphere of any
+  // smallness (see warp.h); in double, since d^2 - r^2 loses r^2 in float when r << d.
+  static float coneHeight(double radius2, double dist2) {
+    const double sin2 = radius2 / dist2;
+    return float(sin2 / (1.0 + std::sqrt(std::max(0.0, 1.0 - sin2))));
+  }
+
   bool sampleDirect(const Point3& ref, const Point2& u, PositionSample& ps, float& pdfSolidAngle) const override {
-    const Vec3 toCenter = center_ - ref;
-    const float dist2 = glm::dot(toCenter, toCenter);
-    if (dist2 <= radius_ * radius_ * 1.00001f) return Shape::sampleDirect(ref, u, ps, pdfSolidAngle);
-    const float dist = std::sqrt(dist2);
-    const float sinThetaMax2 = radius_ * radius_ / dist2;
-    const float cosThetaMax = safeSqrt(1.f - sinThetaMax2);
-    const Frame frame(toCenter / dist);
-    const Vec3 dir = frame.toWorld(warp::squareToUniformCone(u, cosThetaMax));
-    // Nearest intersection of the sampled direction with the sphere (robust near grazing angles).
-    const float b = glm::dot(dir, toCenter);
-    const float disc = std::max(0.f, b * b - (dist2 - radius_ * radius_));
-    const float t = b - std::sqrt(disc);
-    const Vec3 local = glm::normalize(ref + t * dir - center_);
+    const glm::dvec3 toCenter = glm::dvec3(center_) - glm::dvec3(ref);
+    const double dist2 = glm::dot(toCenter, toCenter), radius2 = double(radius_) * double(radius_);
+    if (dist2 <= radius2 * 1.00001) return Shape::sampleDirect(ref, u, ps, pdfSolidAngle);
+    const double dist = std::sqrt(dist2);
+    const float h = coneHeight(radius2, dist2);
+    const Frame frame(Vec3(toCenter / dist));
+    const glm::dvec3 dir(frame.toWorld(warp::squareToUniformConeOfHeight(u, h)));
+    // Nearest intersection of the sampled direction with the sphere (robust near grazing angles),
+    // in double: with r << d, b^2 and d^2 - r^2 agree to more digits than a float has.
+    const double b = glm::dot(dir, toCenter);
+    const double disc = std::max(0.0, b * b - (dist2 - radius2));
+    const double t = b - std::sqrt(disc);
+    const Vec3 local(glm::normalize(glm::dvec3(ref) + t * dir - glm::dvec3(center_)));
     ps.p = center_ + radius_ * local;
     ps.n = flip_ ? -local : local;
     ps.prim = 0;
     ps.b = Point2(0.f);
     ps.pdf = 1.f / area();
-    pdfSolidAngle = warp::squareToUniformConePdf(cosThetaMax);
-    return std::isfinite(pdfSolidAngle);
+    pdfSolidAngle = warp::uniformConeOfHeightPdf(h);
+    return std::isfinite(pdfSolidAngle) && pdfSolidAngle > 0.f;
   }
 
   float pdfDirect(const Point3& ref, const Point3& p, const Normal3& n) const override {
-    const Vec3 toCenter = center_ - ref;
-    const float dist2 = glm::dot(toCenter, toCenter);
-    if (dist2 <= radius_ * radius_ * 1.00001f) return Shape::pdfDirect(ref, p, n);
-    const float cosThetaMax = safeSqrt(1.f - radius_ * radius_ / dist2);
-    return warp::squareToUniformConePdf(cosThetaMax);
+    const glm::dvec3 toCenter = glm::dvec3(center_) - glm::dvec3(ref);
+    const double dist2 = glm::dot(toCenter, toCenter), radius2 = double(radius_) * double(radius_);
+    if (dist2 <= radius2 * 1.00001) return Shape::pdfDirect(ref, p, n);
+    return warp::uniformConeOfHeightPdf(coneHeight(radius2, dist2));
   }
 
   std::string toString() const override {

@@ -1,0 +1,155 @@
+// Numerical stress: a scene and its uniformly scaled copy have the same radiance image, and a
+// small light of constant power lights the room the same however small it is. Each pair is
+// judged pixel by pixel: the mean of the per-pixel differences against its standard error (the
+// image's structure cancels in the differences, so a few percent of bias stands far out of the
+// noise), and no sample may be NaN, Inf or negative (renderExpectingValidSamples).
+//
+// Broken variants rejected (measured): ray offsets with the fixed constants of Waechter and
+// Binder at every scene size (bdpt on the Cornell box scaled by 1e-4 3.3% dark, z = -11.8; pcbpt
+// 3.4%, z = -12.2); the sphere's cone height 1 - cos(theta_max) formed in float (the path tracer
+// renders radii 1e-4 and 1e-5 black, radius 1e-2 46% dark).
+#include "common/integrators.h"
+#include "common/paths.h"
+#include "common/render.h"
+#include "common/scratch.h"
+#include <cmath>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+
+namespace {
+
+struct Difference {
+  double mean = 0, standardError = 0, reference = 0;  // of (a - b) per pixel value; mean of b
+};
+
+Difference differenceOf(const lp::Image& a, const lp::Image& b) {
+  const size_t n = a.pixels.size();
+  double sum = 0, sum2 = 0, ref = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double d = double(a.pixels[i]) - double(b.pixels[i]);
+    sum += d;
+    sum2 += d * d;
+    ref += b.pixels[i];
+  }
+  Difference out;
+  out.mean = sum / double(n);
+  out.standardError = std::sqrt(std::max(0.0, sum2 / double(n) - out.mean * out.mean) / double(n - 1));
+  out.reference = ref / double(n);
+  return out;
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void replaceAll(std::string& s, const std::string& from, const std::string& to) {
+  for (size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size()) s.replace(at, from.size(), to);
+}
+
+// The Cornell box with every transform followed by a uniform scale, clip planes scaled alike.
+std::string scaledCornellBox(double scale) {
+  std::string text = readText(lptest::sourceDir() + "/scenes/cornell-box/scene.xml");
+  std::ostringstream s;
+  s.precision(17);
+  s << scale;
+  replaceAll(text, "</transform>", "<scale value=\"" + s.str() + "\"/></transform>");
+  std::ostringstream clip;
+  clip.precision(17);
+  clip << "<float name=\"nearClip\" value=\"" << 1e-2 * scale << "\"/><float name=\"farClip\" value=\"" << 1e4 * scale
+       << "\"/>";
+  replaceAll(text, "<sensor type=\"perspective\">", "<sensor type=\"perspective\">" + clip.str());
+  return text;
+}
+
+lp::Image render(const std::string& file, const std::string& integrator, uint64_t seed, uint32_t spp) {
+  lptest::RenderRequest r;
+  r.scene = file;
+  r.integrator = integrator;
+  r.defines = {{"width", "32"}, {"height", "32"}, {"maxDepth", "6"}};
+  r.spp = spp;
+  r.seed = seed;
+  return lptest::renderImage(r);
+}
+
+class ScaledScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ScaledScene, TheCornellBoxLooksTheSameAtEveryScale) {
+  const std::string integrator = GetParam();
+  lptest::ScratchDir dir("scaled-cornell");
+  const std::string unit = dir.file("unit.xml");
+  std::ofstream(unit) << scaledCornellBox(1.0);
+  const lp::Image reference = render(unit, integrator, 1, 64);
+  for (double scale : {1e-4, 1e-2, 1e2, 1e5}) {
+    const std::string file = dir.file("scaled.xml");
+    std::ofstream(file) << scaledCornellBox(scale);
+    const lp::Image img = render(file, integrator, 2, 64);
+    const Difference d = differenceOf(img, reference);
+    const double z = d.mean / d.standardError;
+    std::cout << integrator << " at scale " << scale << ": mean " << d.reference + d.mean << " against "
+              << d.reference << " (" << 100.0 * d.mean / d.reference << "%), z = " << z << "\n";
+    EXPECT_LT(std::abs(z), 4.0) << integrator << " at scale " << scale << ": the image mean moved by "
+                                << 100.0 * d.mean / d.reference << "%";
+  }
+}
+
+// A small sphere light of constant power over a diffuse floor and wall: its radius from 1e-2
+// down to 1e-5 of the room (radiance grows as 1/r^2), against radius 1e-3. The light hangs
+// behind the camera: seen directly, it would add a term of constant mean but with a variance
+// that grows as 1/r^2 for the path tracer (camera rays hit it with probability ~r^2).
+std::string smallSphereScene(double radius) {
+  const double radiance = 1.0 / (radius * radius) * 1e-4;  // power ~ radiance * r^2: constant
+  std::ostringstream s;
+  s.precision(17);
+  s << "<scene version=\"0.6.0\"><integrator type=\"path\"/>"
+    << "<sensor type=\"perspective\"><float name=\"fov\" value=\"60\"/><transform name=\"toWorld\">"
+    << "<lookat origin=\"0, 1, 3\" target=\"0, 0.5, 0\" up=\"0, 1, 0\"/></transform>"
+    << "<sampler type=\"independent\"><integer name=\"sampleCount\" value=\"4\"/></sampler>"
+    << "<film type=\"hdrfilm\"><integer name=\"width\" value=\"32\"/><integer name=\"height\" value=\"32\"/>"
+    << "<rfilter type=\"box\"/></film></sensor>"
+    << "<shape type=\"rectangle\"><transform name=\"toWorld\"><rotate x=\"1\" angle=\"-90\"/><scale value=\"2\"/>"
+    << "</transform></shape>"
+    << "<shape type=\"rectangle\"><transform name=\"toWorld\"><scale value=\"2\"/><translate z=\"-1\" y=\"1\"/>"
+    << "</transform></shape>"
+    << "<shape type=\"sphere\"><point name=\"center\" x=\"0\" y=\"2\" z=\"3.5\"/><float name=\"radius\" value=\""
+    << radius << "\"/><emitter type=\"area\"><rgb name=\"radiance\" value=\"" << radiance << "\"/></emitter></shape>"
+    << "</scene>";
+  return s.str();
+}
+
+// The path tracer only: bdpt and pcbpt are 2% (radius 1e-3) to 5% (1e-4) too bright here, with
+// next-event estimation and not without it (sampleDirect=false agrees with path to 0.05%): their
+// MIS weights for a sphere light stop summing to one as the sphere shrinks (open; the note of
+// the hostile-input issue has the measurements).
+TEST(SmallSphereLight, OfConstantPowerLightsTheRoomAlikeForThePathTracer) {
+  const std::string integrator = "path";
+  lptest::ScratchDir dir("small-sphere");
+  const std::string middle = dir.file("middle.xml");
+  std::ofstream(middle) << smallSphereScene(1e-3);
+  lptest::RenderRequest r;
+  r.integrator = integrator;
+  r.spp = 64;
+  r.scene = middle;
+  r.seed = 1;
+  const lp::Image reference = lptest::renderImage(r);
+  for (double radius : {1e-2, 1e-4, 1e-5}) {
+    const std::string file = dir.file("sphere.xml");
+    std::ofstream(file) << smallSphereScene(radius);
+    r.scene = file;
+    r.seed = 2;
+    const Difference d = differenceOf(lptest::renderImage(r), reference);
+    const double z = d.mean / d.standardError;
+    std::cout << integrator << " with a sphere light of radius " << radius << ": "
+              << 100.0 * d.mean / d.reference << "% against radius 1e-3, z = " << z << "\n";
+    // Radius 1e-2 is under a hundredth of the light's distance: its finite size changes the
+    // irradiance by about (r/d)^2 = 1e-5, far below the noise.
+    EXPECT_LT(std::abs(z), 4.0) << integrator << " with a sphere light of radius " << radius;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, ScaledScene, ::testing::Values("path", "bdpt", "pcbpt"));
+
+}  // namespace
