@@ -1,5 +1,6 @@
 // lightpath: the command-line renderer.
 #include "options.h"
+#include "outputs.h"
 #include "overrides.h"
 #include "core/error.h"
 #include "core/image/image.h"
@@ -20,11 +21,8 @@ using namespace lp;
 
 namespace {
 
-std::string outputPathFor(const std::string& scene, const app::Options& o) {
-  fs::path out = o.output.empty() ? fs::path(fs::path(scene).stem().string() + ".exr") : fs::path(o.output);
-  if (out.extension() == ".png" || out.extension() == ".PNG" || out.extension().empty()) out.replace_extension(".exr");
-  return out.string();
-}
+// 128 + the signal that interrupted the render, as a shell reports it (SIGINT by default).
+int interruptExitCode() { return 128 + (interruptSignal() != 0 ? interruptSignal() : 2); }
 
 std::string isoTime() {
   std::time_t t = std::time(nullptr);
@@ -53,7 +51,7 @@ void printStatistics(const RenderResult& r, const Image& img, const Integrator& 
   std::cerr << os.str();
 }
 
-int renderScene(const std::string& path, const app::Options& o) {
+int renderScene(const std::string& path, const app::Options& o, const app::OutputPaths& out) {
   XmlNodePtr root = parseSceneFile(path, o.defines);
   app::overrideIntegrator(*root, o.integrator);
   if (o.strategies) app::setIntegratorSwitch(*root, "strategies");
@@ -65,6 +63,9 @@ int renderScene(const std::string& path, const app::Options& o) {
     std::cerr << "lightpath: " << missing.size() << " plugin(s) missing for " << path << "\n";
     return 1;
   }
+  // Before the scene is built and rendered: a render must not be lost to an output that
+  // cannot be written, and must never overwrite a file the scene reads.
+  if (!o.checkOnly) app::checkOutputs(out, *root);
   app::addDefaultIntegrator(*root);
   std::shared_ptr<Scene> scene = buildScene(root);
   Sampler& sampler = scene->sensor().sampler();
@@ -76,8 +77,8 @@ int renderScene(const std::string& path, const app::Options& o) {
                             << " emitters, integrator " << scene->integrator().toString() << ")\n";
     return 0;
   }
-  const std::string exrPath = outputPathFor(path, o);
-  const std::string pngPath = fs::path(exrPath).replace_extension(".png").string();
+  const std::string& exrPath = out.exr;
+  const std::string& pngPath = out.png;
 
   RenderOptions ro;
   ro.timeLimit = o.timeLimit;
@@ -118,7 +119,7 @@ int renderScene(const std::string& path, const app::Options& o) {
   if (r.passes == 0) {
     // Interrupted before one whole pass: there is no image, and an existing file stays as it is.
     std::cerr << "lightpath: interrupted before the first pass finished; nothing was written\n";
-    return 130;
+    return interruptExitCode();
   }
   writeEXR(exrPath, r.image, metadata(r.passes, r.seconds, &r));
   writePNG(pngPath, r.image);
@@ -132,7 +133,7 @@ int renderScene(const std::string& path, const app::Options& o) {
   }
   if (r.interrupted) {
     std::cerr << "lightpath: interrupted after " << r.passes << " passes; the partial image was written\n";
-    return 130;
+    return interruptExitCode();
   }
   return 0;
 }
@@ -187,8 +188,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     installInterruptHandler();
-    for (const std::string& scene : o.scenes) {
-      const int r = renderScene(scene, o);
+    std::vector<app::OutputPaths> outputs;
+    for (const std::string& scene : o.scenes) outputs.push_back(app::outputPathsFor(scene, o.output));
+    app::checkDistinct(o.scenes, outputs);
+    for (size_t i = 0; i < o.scenes.size(); ++i) {
+      const int r = renderScene(o.scenes[i], o, outputs[i]);
       if (r != 0) return r;
     }
   } catch (const LoadError& e) {

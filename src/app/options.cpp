@@ -26,7 +26,7 @@ int parseOptions(int argc, char** argv, Options& o) {
   desc.add_options()
       ("help,h", "show this help")
       ("version", "print the version")
-      ("output,o", po::value<std::string>(&o.output), "output file (.exr; a .png is written beside it); default: <scene>.exr in the current folder")
+      ("output,o", po::value<std::string>(&o.output), "output file (.exr, or a folder; a .png is written beside it); default: <scene>.exr in the current folder")
       ("threads,p", po::value<int>(&o.threads), "number of render threads (default: all cores)")
       ("define,D", po::value<std::vector<std::string>>(&defines), "set a scene parameter: -D name=value (repeatable)")
       ("param,P", po::value<std::vector<std::string>>(&parameters), "set a parameter of the scene's integrator: -P name=value, e.g. -P emitterPaths=200 (repeatable)")
@@ -130,11 +130,11 @@ int parseOptions(int argc, char** argv, Options& o) {
     }
     o.seed = uint64_t(seed);
   }
-  if (vm.count("time-limit") && !(timeLimit > 0.0)) {
-    std::cerr << "lightpath: --time-limit needs a positive number of seconds\n";
+  if (vm.count("time-limit") && !(timeLimit > 0.0 && std::isfinite(timeLimit))) {
+    std::cerr << "lightpath: --time-limit needs a positive, finite number of seconds\n";
     return 2;
   }
-  if (vm.count("write-interval") && !(writeInterval > 0.0)) {
+  if (vm.count("write-interval") && !(writeInterval > 0.0 && std::isfinite(writeInterval))) {
     std::cerr << "lightpath: -r needs a positive number of seconds\n";
     return 2;
   }

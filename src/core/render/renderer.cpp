@@ -14,8 +14,10 @@ namespace lp {
 namespace {
 
 std::atomic<bool> interruptFlag{false};
+std::atomic<int> interruptSignalNumber{0};
 
 extern "C" void onInterruptSignal(int sig) {
+  interruptSignalNumber.store(sig);
   interruptFlag.store(true);
   // A second Ctrl-C ends the program at once.
   std::signal(sig, SIG_DFL);
@@ -65,6 +67,7 @@ void installInterruptHandler() {
   std::signal(SIGTERM, onInterruptSignal);
 }
 void requestInterrupt() { interruptFlag.store(true); }
+int interruptSignal() { return interruptSignalNumber.load(); }
 bool interruptRequested() { return interruptFlag.load(); }
 void clearInterrupt() { interruptFlag.store(false); }
 

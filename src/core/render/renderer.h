@@ -49,6 +49,9 @@ RenderResult render(Scene& scene, const RenderOptions& options);
 void installInterruptHandler();
 void requestInterrupt();
 bool interruptRequested();
+// The signal that asked for the interrupt (SIGINT, SIGTERM), 0 if none did: the exit code is
+// 128 + it, as shells report a process ended by that signal (130 for Ctrl-C, 143 for SIGTERM).
+int interruptSignal();
 void clearInterrupt();
 
 }  // namespace lp

@@ -8,6 +8,7 @@
 // through the missing-plugin report, which has its own exit); and stray text reported at the
 // element holding it, as the reader did before: "text.xml:1:1: error: <scene> contains text",
 // where the text stands at 7:26.
+#include "common/cli_run.h"
 #include "common/paths.h"
 #include "core/image/image.h"
 #include <chrono>
@@ -24,24 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  bool crashed = false;
-  std::string output;  // stdout and stderr
-};
-
-CliRun lightpath(const std::string& args) {
-  const std::string cmd = lptest::lightpathExe() + " " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = pclose(p);
-  r.crashed = WIFSIGNALED(status);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using lptest::CliRun;
+CliRun lightpath(const std::string& args) { return lptest::runLightpath(args); }
 
 class CommandLine : public ::testing::Test {
  protected:
@@ -139,7 +124,7 @@ TEST_F(CommandLine, UnknownIntegratorNamedOnTheCommandLine) {
 
 TEST_F(CommandLine, WrongValueType) {
   const std::string s = writeScene("value.xml", "  <shape type=\"sphere\"><float name=\"radius\" value=\"big\"/></shape>");
-  expectBadInputAt(lightpath("-q " + s), locate(s, 7, "value=\"big\""), "attribute value=\"big\" of <float name=\"radius\"> is not a number");
+  expectBadInputAt(lightpath("-q " + s), locate(s, 7, "value=\"big\""), "attribute value=\"big\" of <float name=\"radius\"> is not a finite number");
 }
 
 TEST_F(CommandLine, ParameterOfTheWrongKind) {
@@ -247,33 +232,37 @@ TEST_F(CommandLine, FailedRenderLeavesTheExistingOutputIntact) {
   ASSERT_EQ(lightpath("-q --spp 1 -o " + out + " " + good).exitCode, 0);
   const auto before = fs::file_size(out);
   const std::string bad = writeScene("broken.xml", "  <shape type=\"sphere\"><float name=\"radius\" value=\"x\"/></shape>");
-  expectBadInputAt(lightpath("-q -o " + out + " " + bad), locate(bad, 7, "value=\"x\""), "is not a number");
+  expectBadInputAt(lightpath("-q -o " + out + " " + bad), locate(bad, 7, "value=\"x\""), "is not a finite number");
   EXPECT_EQ(fs::file_size(out), before);
   EXPECT_NO_THROW(lp::readImage(out));
 }
 
 TEST_F(CommandLine, InterruptWritesThePartialImage) {
   LP_REQUIRE_SHARED();
-  const std::string out = (dir_ / "partial.exr").string();
-  const std::string cmd = lptest::lightpathExe() + " -q --spp 100000 -i path -o " + out + " " + lptest::sharedDir() +
-                          "/scenes/cornell-box/bench.xml";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), (char*)nullptr);
-    _exit(127);
+  // Ctrl-C (SIGINT) and a scheduler's SIGTERM both stop at the pass boundary and write the
+  // partial image; the exit code is 128 + the signal, as shells report it.
+  for (const auto& [signal, code] : {std::pair<int, int>{SIGINT, 130}, std::pair<int, int>{SIGTERM, 143}}) {
+    const std::string out = (dir_ / ("partial-" + std::to_string(signal) + ".exr")).string();
+    const std::string cmd = lptest::lightpathExe() + " -q --spp 100000 -i path -o " + out + " " + lptest::sharedDir() +
+                            "/scenes/cornell-box/bench.xml";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), (char*)nullptr);
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+    kill(pid, signal);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << "signal " << signal;
+    EXPECT_EQ(WEXITSTATUS(status), code) << "signal " << signal;
+    const lp::Image img = lp::readImage(out);
+    EXPECT_EQ(img.width, 256);
+    double sum = 0;
+    for (float v : img.pixels) sum += v;
+    EXPECT_GT(sum, 0.0);
   }
-  std::this_thread::sleep_for(std::chrono::seconds(3));
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
-  const lp::Image img = lp::readImage(out);
-  EXPECT_EQ(img.width, 256);
-  double sum = 0;
-  for (float v : img.pixels) sum += v;
-  EXPECT_GT(sum, 0.0);
 }
 
 }  // namespace
