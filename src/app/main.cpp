@@ -195,6 +195,9 @@ int main(int argc, char** argv) {
       const int r = renderScene(o.scenes[i], o, outputs[i]);
       if (r != 0) return r;
     }
+  } catch (const Interrupted& e) {
+    std::cerr << "lightpath: " << e.what() << "; nothing was written\n";
+    return interruptExitCode();
   } catch (const LoadError& e) {
     std::cerr << e.describe() << "\n";
     return 1;

@@ -4,7 +4,6 @@
 #include "core/scene/scene.h"
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -13,20 +12,12 @@ namespace lp {
 
 namespace {
 
-std::atomic<bool> interruptFlag{false};
-std::atomic<int> interruptSignalNumber{0};
-
-extern "C" void onInterruptSignal(int sig) {
-  interruptSignalNumber.store(sig);
-  interruptFlag.store(true);
-  // A second Ctrl-C ends the program at once.
-  std::signal(sig, SIG_DFL);
-}
-
 struct Tile {
   Vec2i offset, size;
   ImageBlock block;
   SplatList splats;
+  ImageBlock beforePass;          // the block as this pass found it, to undo an interrupted pass
+  bool renderedThisPass = false;
 };
 
 constexpr int TileSize = 32;
@@ -38,7 +29,7 @@ std::vector<Tile> makeTiles(const Film& film) {
     for (int x = 0; x < size.x; x += TileSize) {
       const Vec2i o(off.x + x, off.y + y);
       const Vec2i s(std::min(TileSize, size.x - x), std::min(TileSize, size.y - y));
-      tiles.push_back(Tile{o, s, ImageBlock(o, s, &film.filter()), {}});
+      tiles.push_back(Tile{o, s, ImageBlock(o, s, &film.filter()), {}, ImageBlock(o, s, &film.filter()), false});
     }
   return tiles;
 }
@@ -62,14 +53,7 @@ Counters difference(const Counters& after, const Counters& before) {
 
 }  // namespace
 
-void installInterruptHandler() {
-  std::signal(SIGINT, onInterruptSignal);
-  std::signal(SIGTERM, onInterruptSignal);
-}
-void requestInterrupt() { interruptFlag.store(true); }
-int interruptSignal() { return interruptSignalNumber.load(); }
-bool interruptRequested() { return interruptFlag.load(); }
-void clearInterrupt() { interruptFlag.store(false); }
+
 
 RenderResult render(Scene& scene, const RenderOptions& options) {
   using Clock = std::chrono::steady_clock;
@@ -104,7 +88,12 @@ RenderResult render(Scene& scene, const RenderOptions& options) {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
       Sampler& sampler = *samplers.local();
       for (size_t ti = range.begin(); ti != range.end(); ++ti) {
+        // An interrupt is answered within a tile's time, not a pass's (16 s for bdpt at 1024 x
+        // 1024): the remaining tiles are skipped and the pass is undone below.
+        if (interruptRequested()) continue;
         Tile& tile = tiles[ti];
+        tile.beforePass = tile.block;  // same size every pass: no allocation after the first
+        tile.renderedThisPass = true;
         SampleSink sink(tile.block, tile.splats, threadCounters(), film.lightImageScale());
         for (int y = tile.offset.y; y < tile.offset.y + tile.size.y; ++y)
           for (int x = tile.offset.x; x < tile.offset.x + tile.size.x; ++x) {
@@ -114,9 +103,21 @@ RenderResult render(Scene& scene, const RenderOptions& options) {
       }
     });
     integrator.endPass(scene, pass);
+    if (interruptRequested()) {
+      // Interrupted inside the pass: the image keeps whole passes only (the light image is
+      // normalised by the pass count, and a pixel of a half pass would hold one more sample).
+      for (Tile& t : tiles) {
+        if (t.renderedThisPass) t.block = t.beforePass;
+        t.splats.clear();
+        t.renderedThisPass = false;
+      }
+      result.interrupted = true;
+      break;
+    }
     for (Tile& t : tiles) {
       film.addSplats(t.splats);
       t.splats.clear();
+      t.renderedThisPass = false;
     }
     progress.update(double(pass + 1), elapsed());
     if (nextCheckpoint < options.checkpoints.size() && options.onCheckpoint &&

@@ -8,6 +8,7 @@
 // that whatever describes the image (the EXR header) names one sample count.
 #pragma once
 #include "core/image/image.h"
+#include "core/interrupt.h"
 #include "core/stats.h"
 #include <cstdint>
 #include <functional>
@@ -45,13 +46,6 @@ struct RenderResult {
 // sampleCount to the passes rendered. Throws LoadError for a scene without an integrator.
 RenderResult render(Scene& scene, const RenderOptions& options);
 
-// Installs SIGINT/SIGTERM handlers that ask the running render to stop after its pass.
-void installInterruptHandler();
-void requestInterrupt();
-bool interruptRequested();
-// The signal that asked for the interrupt (SIGINT, SIGTERM), 0 if none did: the exit code is
-// 128 + it, as shells report a process ended by that signal (130 for Ctrl-C, 143 for SIGTERM).
-int interruptSignal();
-void clearInterrupt();
+// The interrupt flag and its signal handlers: core/interrupt.h.
 
 }  // namespace lp

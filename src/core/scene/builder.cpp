@@ -1,4 +1,5 @@
 #include "core/scene/builder.h"
+#include "core/interrupt.h"
 #include "core/log.h"
 #include "core/plugin/plugin.h"
 #include <map>
@@ -12,6 +13,8 @@ class Builder {
   ObjectPtr instantiate(const XmlNodePtr& node) {
     auto it = built_.find(node.get());
     if (it != built_.end()) return it->second;
+    // Ctrl-C while a large scene loads: stop between objects instead of after the last one.
+    if (interruptRequested()) throw Interrupted();
     if (inProgress_.count(node.get()))
       throw LoadError(node->location, "reference cycle through <" + node->tag + " id=\"" + node->id + "\">");
     inProgress_[node.get()] = true;

@@ -5,7 +5,11 @@
 #include "core/shape/mesh_util.h"
 #include "core/xml/paths.h"
 #include <tiny_obj_loader.h>
+#include <algorithm>
+#include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <sstream>
 #include <unordered_map>
@@ -42,6 +46,24 @@ void checkVertexLines(const Properties& props, const std::string& path, const st
     while (p < stop && (*p == ' ' || *p == '\t')) ++p;
     const bool vertexLine = stop - p > 2 && p[0] == 'v' && (p[1] == ' ' || p[1] == '\t' ||
                                                             ((p[1] == 'n' || p[1] == 't') && (p[2] == ' ' || p[2] == '\t')));
+    const bool faceLine = stop - p > 1 && p[0] == 'f' && (p[1] == ' ' || p[1] == '\t');
+    if (faceLine) {
+      // tinyobjloader keeps indices in an int: one beyond it would wrap to another vertex.
+      for (const char* q = p + 1; q < stop;) {
+        if (!(*q == '-' || (*q >= '0' && *q <= '9'))) {
+          ++q;
+          continue;
+        }
+        char* end = nullptr;
+        errno = 0;
+        const long long index = std::strtoll(q, &end, 10);
+        if (index > INT32_MAX || index < -int64_t(INT32_MAX) || errno == ERANGE) {
+          failMeshFile(props, path, "line " + std::to_string(lineNumber) + ": the face index " +
+                                        std::string(q, size_t(std::min<ptrdiff_t>(end - q, 40))) + " is out of range");
+        }
+        q = end > q ? end : q + 1;
+      }
+    }
     if (vertexLine) {
       p += p[1] == ' ' || p[1] == '\t' ? 1 : 2;
       for (;;) {

@@ -237,6 +237,29 @@ TEST_F(CommandLine, FailedRenderLeavesTheExistingOutputIntact) {
   EXPECT_NO_THROW(lp::readImage(out));
 }
 
+// An interrupt inside a long pass is answered within a tile, not at the end of the pass: a pass
+// of bdpt at 2048 x 2048 takes far longer than the 2 s before the signal, and the render stops
+// with no whole pass, so nothing is written (a half pass is undone, never written).
+TEST_F(CommandLine, InterruptInsideALongPassStopsItAndWritesNoHalfPass) {
+  LP_REQUIRE_SHARED();
+  const std::string out = (dir_ / "half.exr").string();
+  const std::string cmd = lptest::lightpathExe() + " -q --spp 4 -i bdpt -D width=2048 -D height=2048 -o " + out + " " +
+                          lptest::sharedDir() + "/scenes/cornell-box/bench.xml";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), (char*)nullptr);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(fs::exists(out)) << "an image of no whole pass was written";
+}
+
 TEST_F(CommandLine, InterruptWritesThePartialImage) {
   LP_REQUIRE_SHARED();
   // Ctrl-C (SIGINT) and a scheduler's SIGTERM both stop at the pass boundary and write the

@@ -130,6 +130,8 @@ std::vector<Hostile> catalogue() {
                [](const fs::path& d) { writeFile(d / "abc.obj", "v 0 0 0\nv abc 0 0\nv 0 1 0\nf 1 2 3\n"); }});
   c.push_back({"ObjNormalInf", "", "", "", litObj("vn.obj"), "", 1, 9, "line 4: \"inf\" is not a finite number",
                [](const fs::path& d) { writeFile(d / "vn.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 inf\nf 1 2 3\n"); }});
+  c.push_back({"ObjFaceIndexBeyond32Bits", "", "", "", litObj("big.obj"), "", 1, 9, "the face index 99999999999 is out of range",
+               [](const fs::path& d) { writeFile(d / "big.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999\n"); }});
   // 3. 64-bit integers that do not fit where they go.
   c.push_back({"WidthBeyond32Bits", "", "<integer name=\"width\" value=\"4294967328\"/><integer name=\"height\" value=\"16\"/>", "", "", "", 1, 5, "outside [1, 65536]"});
   c.push_back({"HeightNegative", "", "<integer name=\"width\" value=\"16\"/><integer name=\"height\" value=\"-16\"/>", "", "", "", 1, 5, "outside [1, 65536]"});
@@ -167,6 +169,8 @@ std::vector<Hostile> catalogue() {
   c.push_back({"MeshMissing", "", "", "", litObj("nosuch.obj"), "", 1, 9, "file not found"});
   c.push_back({"EnvmapIsDevNull", "", "", "", "<emitter type=\"envmap\"><string name=\"filename\" value=\"/dev/null\"/></emitter>", "", 1, 9, "is not a regular file"});
   c.push_back({"ConductorUnknownMaterial", "", "", "", "<shape type=\"rectangle\"><bsdf type=\"conductor\"><string name=\"material\" value=\"Unobtainium\"/></bsdf></shape>", "", 1, 9, "unknown conductor"});
+  c.push_back({"HugePluginName", "", "", "", "<shape type=\"" + std::string(1 << 20, 'x') + "\"/>", "", 1, 9, "characters left out"});
+  c.push_back({"HugeAttributeValue", "", "", "", "<shape type=\"sphere\"><float name=\"radius\" value=\"" + std::string(1 << 20, '7') + "x\"/></shape>", "", 1, 9, "is not a finite number"});
   // 5. Outputs that would clobber an input or be found unwritable only after the render.
   c.push_back({"OutputIsTheScene", "", "", "", "", "-o {dir}/scene.xml", 1, 0, "not an output it can write"});
   c.push_back({"OutputIsAJpeg", "", "", "", "", "-o {dir}/x.jpg", 1, 0, "not an output it can write"});
