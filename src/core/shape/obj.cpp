@@ -6,12 +6,13 @@
 #include "core/xml/paths.h"
 #include <tiny_obj_loader.h>
 #include <algorithm>
-#include <cerrno>
+#include <charconv>
 #include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <sstream>
+#include <istream>
+#include <streambuf>
 #include <unordered_map>
 
 namespace lp {
@@ -49,19 +50,20 @@ void checkVertexLines(const Properties& props, const std::string& path, const st
     const bool faceLine = stop - p > 1 && p[0] == 'f' && (p[1] == ' ' || p[1] == '\t');
     if (faceLine) {
       // tinyobjloader keeps indices in an int: one beyond it would wrap to another vertex.
+      // Digits are accumulated by hand (this scan runs over every face of every mesh).
       for (const char* q = p + 1; q < stop;) {
-        if (!(*q == '-' || (*q >= '0' && *q <= '9'))) {
+        if (*q < '0' || *q > '9') {
           ++q;
           continue;
         }
-        char* end = nullptr;
-        errno = 0;
-        const long long index = std::strtoll(q, &end, 10);
-        if (index > INT32_MAX || index < -int64_t(INT32_MAX) || errno == ERANGE) {
+        const char* first = q;
+        uint64_t index = 0;
+        while (q < stop && *q >= '0' && *q <= '9' && index <= uint64_t(INT32_MAX)) index = index * 10 + uint64_t(*q++ - '0');
+        if (index > uint64_t(INT32_MAX)) {
+          while (q < stop && *q >= '0' && *q <= '9') ++q;
           failMeshFile(props, path, "line " + std::to_string(lineNumber) + ": the face index " +
-                                        std::string(q, size_t(std::min<ptrdiff_t>(end - q, 40))) + " is out of range");
+                                        std::string(first, size_t(std::min<ptrdiff_t>(q - first, 40))) + " is out of range");
         }
-        q = end > q ? end : q + 1;
       }
     }
     if (vertexLine) {
@@ -71,11 +73,13 @@ void checkVertexLines(const Properties& props, const std::string& path, const st
         if (p >= stop) break;
         const char* tokenEnd = p;
         while (tokenEnd < stop && *tokenEnd != ' ' && *tokenEnd != '\t' && *tokenEnd != '\r') ++tokenEnd;
-        const std::string token(p, tokenEnd);
-        char* parsedEnd = nullptr;
-        const double v = std::strtod(token.c_str(), &parsedEnd);
-        if (parsedEnd != token.c_str() + token.size() || !(std::abs(v) <= 3.4028234663852886e38))
-          failMeshFile(props, path, "line " + std::to_string(lineNumber) + ": \"" + token + "\" is not a finite number");
+        double v = 0;
+        const char* number = *p == '+' ? p + 1 : p;  // from_chars takes no leading '+'
+        const auto [parsedEnd, ec] = std::from_chars(number, tokenEnd, v);
+        if (ec != std::errc() || parsedEnd != tokenEnd || !(std::abs(v) <= 3.4028234663852886e38))
+          failMeshFile(props, path, "line " + std::to_string(lineNumber) + ": \"" +
+                                        std::string(p, size_t(std::min<ptrdiff_t>(tokenEnd - p, 40))) +
+                                        "\" is not a finite number");
         p = tokenEnd;
       }
     }
@@ -99,7 +103,14 @@ TriangleMesh loadObj(const Properties& props) {
 
   const std::string text = readMeshFile(props, path);
   checkVertexLines(props, path, text);
-  std::istringstream in(text);
+  // tinyobjloader reads from a stream: one over the text already in memory, not a copy of it.
+  struct TextBuffer : std::streambuf {
+    explicit TextBuffer(const std::string& t) {
+      char* begin = const_cast<char*>(t.data());  // only read: the get area of an input stream
+      setg(begin, begin, begin + t.size());
+    }
+  } buffer(text);
+  std::istream in(&buffer);
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;

@@ -41,9 +41,19 @@ void linearizeImage(Image& image, float gamma) {
   // Grey + alpha and RGBA keep their coverage channel linear, as Mitsuba does.
   const bool hasAlpha = image.channels == 2 || image.channels == 4;
   const size_t c = size_t(image.channels);
+  // 8-bit files hold only the values k / 255: their decoded values come from a table of 256
+  // (pow was most of a textured scene's load time). A value is looked up only when it equals
+  // the table's input exactly, so every texel is the same float as without the table.
+  float in8[256], out8[256];
+  for (int k = 0; k < 256; ++k) {
+    in8[k] = float(k) * (1.f / 255.f);  // as the 8-bit readers scale (stb_io.cpp)
+    out8[k] = decodeStoredValue(in8[k], effective);
+  }
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     if (hasAlpha && i % c == c - 1) continue;
-    image.pixels[i] = decodeStoredValue(image.pixels[i], effective);
+    const float v = image.pixels[i];
+    const long k = std::lround(v * 255.f);
+    image.pixels[i] = k >= 0 && k < 256 && in8[k] == v ? out8[k] : decodeStoredValue(v, effective);
   }
   image.displayEncoded = false;
 }
