@@ -2,7 +2,6 @@
 #include "core/error.h"
 #include "core/render/progress.h"
 #include "core/scene/scene.h"
-#include <atomic>
 #include <chrono>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -52,8 +51,6 @@ Counters difference(const Counters& after, const Counters& before) {
 }
 
 }  // namespace
-
-
 
 RenderResult render(Scene& scene, const RenderOptions& options) {
   using Clock = std::chrono::steady_clock;

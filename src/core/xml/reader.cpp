@@ -47,12 +47,12 @@ XmlNodePtr SceneReader::read(const SourceText& source) {
   includeStack_.pop_back();
   // A -D the scene never uses is almost always a typo (-D sp=16): say so instead of ignoring it.
   for (const auto& [name, value] : fromCommandLine_)
-    if (!usesParameter_(name))
+    if (!usesParameter(name))
       logWarning(scene->location, "-D " + name + "=" + value + " is not used: no file of the scene refers to $" + name);
   return scene;
 }
 
-bool SceneReader::usesParameter_(const std::string& name) const {
+bool SceneReader::usesParameter(const std::string& name) const {
   const std::string needle = "$" + name;
   for (const std::string& text : textsRead_)
     for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) {

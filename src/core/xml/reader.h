@@ -33,7 +33,7 @@ class SceneReader {
   std::map<std::string, SourceLocation> idLocations_;
   int objectDepth_ = 0;  // objects open in readObject: bounded, so that nesting cannot exhaust the stack
   std::vector<std::string> includeStack_;  // canonical paths of the files being read
-  bool usesParameter_(const std::string& name) const;
+  bool usesParameter(const std::string& name) const;
   std::vector<std::string> textsRead_;     // every file's text, to tell which -D names it uses
 };
 

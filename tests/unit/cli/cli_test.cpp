@@ -226,6 +226,24 @@ TEST_F(CommandLine, StrategiesSwitchWritesPerStrategyImages) {
                    "--strategies needs an integrator: the scene names none");
 }
 
+// A -D that no file of the scene refers to is almost always a typo: a warning at the scene, an
+// error under -w; a -D the scene uses is silent.
+TEST_F(CommandLine, ADefineTheSceneNeverUsesIsAWarning) {
+  const std::string s = writeLitScene("lit.xml");
+  const std::string out = (dir_ / "d.exr").string();
+  const CliRun unused = lightpath("-q -z --spp 1 -D sp=16 -o " + out + " " + s);
+  EXPECT_EQ(unused.exitCode, 0) << unused.output;
+  EXPECT_NE(unused.output.find("warning: -D sp=16 is not used: no file of the scene refers to $sp"), std::string::npos)
+      << unused.output;
+  expectBadInput(lightpath("-q -z -w --spp 1 -D sp=16 -o " + out + " " + s), "-D sp=16 is not used");
+  const std::string withParameter = writeScene("param.xml", "  <default name=\"r\" value=\"1\"/>\n"
+                                                            "  <shape type=\"sphere\"><float name=\"radius\" value=\"$r\"/>"
+                                                            "<emitter type=\"area\"/></shape>");
+  const CliRun used = lightpath("-q -z --spp 1 -D r=0.5 -o " + out + " " + withParameter);
+  EXPECT_EQ(used.exitCode, 0) << used.output;
+  EXPECT_EQ(used.output.find("is not used"), std::string::npos) << used.output;
+}
+
 TEST_F(CommandLine, FailedRenderLeavesTheExistingOutputIntact) {
   const std::string out = (dir_ / "keep.exr").string();
   const std::string good = writeScene("good.xml", "  <shape type=\"sphere\"/>");
@@ -237,6 +255,21 @@ TEST_F(CommandLine, FailedRenderLeavesTheExistingOutputIntact) {
   EXPECT_NO_THROW(lp::readImage(out));
 }
 
+// Starts `cmd` through the shell, sends it `signal` after `delay`, and returns its wait status.
+int runAndSignal(const std::string& cmd, int signal, std::chrono::seconds delay) {
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), (char*)nullptr);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(delay);
+  kill(pid, signal);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
 // An interrupt inside a long pass is answered within a tile, not at the end of the pass: a pass
 // of bdpt at 2048 x 2048 takes far longer than the 2 s before the signal, and the render stops
 // with no whole pass, so nothing is written (a half pass is undone, never written).
@@ -245,16 +278,7 @@ TEST_F(CommandLine, InterruptInsideALongPassStopsItAndWritesNoHalfPass) {
   const std::string out = (dir_ / "half.exr").string();
   const std::string cmd = lptest::lightpathExe() + " -q --spp 4 -i bdpt -D width=2048 -D height=2048 -o " + out + " " +
                           lptest::sharedDir() + "/scenes/cornell-box/bench.xml";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), (char*)nullptr);
-    _exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::seconds(2));
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  const int status = runAndSignal(cmd, SIGINT, std::chrono::seconds(2));
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_FALSE(fs::exists(out)) << "an image of no whole pass was written";
@@ -268,16 +292,7 @@ TEST_F(CommandLine, InterruptWritesThePartialImage) {
     const std::string out = (dir_ / ("partial-" + std::to_string(signal) + ".exr")).string();
     const std::string cmd = lptest::lightpathExe() + " -q --spp 100000 -i path -o " + out + " " + lptest::sharedDir() +
                             "/scenes/cornell-box/bench.xml";
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), (char*)nullptr);
-      _exit(127);
-    }
-    std::this_thread::sleep_for(std::chrono::seconds(3));
-    kill(pid, signal);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    const int status = runAndSignal(cmd, signal, std::chrono::seconds(3));
     ASSERT_TRUE(WIFEXITED(status)) << "signal " << signal;
     EXPECT_EQ(WEXITSTATUS(status), code) << "signal " << signal;
     const lp::Image img = lp::readImage(out);
