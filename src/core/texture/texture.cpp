@@ -1,5 +1,4 @@
 #include "core/texture/texture.h"
-#include <cmath>
 #include <sstream>
 
 namespace lp {
@@ -19,8 +18,7 @@ TexturePtr getTexture(const Properties& props, const std::string& name) {
   // opacity): a negative or non-finite constant would be dropped sample by sample or turn into
   // NaN later, a silently wrong image, so it is refused here, at its line.
   const Spectrum v = props.getColor(name);
-  for (int c = 0; c < 3; ++c)
-    if (!(v[c] >= 0.f) || !std::isfinite(v[c])) props.fail(name, "must be finite and not negative");
+  if (!isValidRadiance(v)) props.fail(name, "must be finite and not negative");
   return std::make_shared<ConstantTexture>(v);
 }
 

@@ -70,7 +70,7 @@ Spectrum readBlackbody(const Element& e) {
   const double scale = e.number("scale", 1.0);
   if (!(scale >= 0.0)) e.failAt("scale", e.describe() + " has a negative scale");
   const Spectrum rgb = blackbodyToLinearRgb(*kelvin, scale);
-  if (!std::isfinite(rgb.x) || !std::isfinite(rgb.y) || !std::isfinite(rgb.z))
+  if (!isFinite(rgb))
     e.fail(e.describe() + " is brighter than a 32-bit float holds");
   return rgb;
 }
