@@ -1,9 +1,11 @@
-# lp_add_test(<name> LABELS <label> SOURCES <files...>): one GoogleTest executable; each TEST
-# becomes a ctest case with ONE label: unit, stat, regression, or slow (long regression renders).
-# (gtest_discover_tests cannot pass a list-valued property through.)
+# lp_add_test(<name> LABELS <label> SOURCES <files...> [TIMEOUT s] [COST c]): one GoogleTest
+# executable; each TEST becomes a ctest case with ONE label: unit, stat, regression, or slow (long
+# regression renders). (gtest_discover_tests cannot pass a list-valued property through.) COST:
+# ctest -j starts the costliest tests first, so that the minutes-long renders do not start last
+# while the other core idles (a fresh clone has no timings of its own yet); default 0.
 include(GoogleTest)
 function(lp_add_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "LABELS;SOURCES" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;COST" "LABELS;SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   # Every test may load scenes as the command line does (app overrides) and compare images.
   target_link_libraries(${name} PRIVATE lightpath-core lightpath-app-lib lightpath-metrics GTest::gtest_main)
@@ -17,7 +19,11 @@ function(lp_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} DISCOVERY_TIMEOUT 60)
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} COST ${T_COST}
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # lp_add_test_folders(): adds every subfolder of the current folder that has a CMakeLists.txt;

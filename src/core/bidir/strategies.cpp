@@ -30,7 +30,8 @@ void StrategyRecorder::record(int s, int t, const Spectrum& value, const MisPath
   }
   if (images_.enabled()) {
     images_.add(s, t, raster, keep ? weighted : Spectrum(0.f), value, splat);
-    images_.addToPart(part_, raster, keep ? weighted : Spectrum(0.f), splat);
+    const int part = part_ == InnerOrBoundary ? (s >= 2 && t >= 2 ? 0 : 1) : part_;
+    images_.addToPart(part, raster, keep ? weighted : Spectrum(0.f), splat);
   }
 }
 

@@ -42,8 +42,10 @@ class StrategyRecorder {
   void record(int s, int t, const Spectrum& value, const MisPath& mis, const Point2& raster, bool splat);
   // The weighted samples kept for the pixel itself (not splatted).
   const Spectrum& pixelValue() const { return pixel_; }
-  // Later samples also go to this part image of StrategyImages (-1: none).
+  // Later samples also go to this part image of StrategyImages (-1: none; InnerOrBoundary:
+  // part 0 for s >= 2 and t >= 2, part 1 for the rest, the split pcbpt's parts make).
   void setPart(int part) { part_ = part; }
+  static constexpr int InnerOrBoundary = -2;
 
  private:
   const BidirOptions& options_;

@@ -112,7 +112,8 @@ TEST(BdptIntegrator, StrategyImagesAddUpToTheImage) {
     ASSERT_TRUE(scene);
     const Image img = bdpttest::render(*scene, 8, 5);
     const auto images = scene->integrator().extraImages(8);
-    ASSERT_EQ(images.size(), size_t(2 * (2 + 3 + 4 + 5))) << "lengths 1..4 have 2, 3, 4, 5 strategies";
+    ASSERT_EQ(images.size(), size_t(2 * (2 + 3 + 4 + 5) + 2))
+        << "lengths 1..4 have 2, 3, 4, 5 strategies, plus the inner and boundary parts";
     const Image sum = sumStrategies(images, false);
     ASSERT_EQ(sum.pixels.size(), img.pixels.size());
     double total = 0.0;
@@ -198,6 +199,37 @@ TEST(BdptIntegrator, EachUnweightedStrategyGivesTheFurnaceLightOfItsPathLength) 
 
 TEST(BdptIntegrator, EachUnweightedStrategyGivesTheFurnaceLightOfItsPathLengthAtHighAlbedoWithRoulette) {
   expectEveryUnweightedStrategyExact(0.9, 5, 512);
+}
+
+// The two part images split every path length, also those longer than the strategy images
+// (here maxDepth 7 against strategyMaxDepth 2): part-inner is the inner-path render of the
+// same seed, and with part-boundary it adds up to the image.
+TEST(BdptIntegrator, PartImagesSplitInnerFromBoundaryPaths) {
+  const Defines d = {{"integrator", "bdpt"}, {"width", "16"}, {"height", "12"}, {"maxDepth", "7"}};
+  auto full = load(furnace(), d, R"(<boolean name="strategies" value="true"/><integer name="strategyMaxDepth" value="2"/>)");
+  auto inner = load(furnace(), d, R"(<boolean name="inner" value="true"/>)");
+  ASSERT_TRUE(full && inner);
+  const Image img = bdpttest::render(*full, 8, 9);
+  const Image innerImg = bdpttest::render(*inner, 8, 9);
+  Image innerPart, boundaryPart;
+  for (auto& [name, image] : full->integrator().extraImages(8)) {
+    if (name == "part-inner") innerPart = image;
+    if (name == "part-boundary") boundaryPart = image;
+  }
+  ASSERT_EQ(innerPart.pixels.size(), img.pixels.size());
+  ASSERT_EQ(boundaryPart.pixels.size(), img.pixels.size());
+  ASSERT_EQ(innerImg.pixels.size(), img.pixels.size());
+  double innerTotal = 0, total = 0;
+  for (size_t i = 0; i < img.pixels.size(); ++i) {
+    EXPECT_NEAR(innerPart.pixels[i], innerImg.pixels[i], 1e-5 * std::abs(innerImg.pixels[i]) + 1e-6) << i;
+    EXPECT_NEAR(innerPart.pixels[i] + boundaryPart.pixels[i], img.pixels[i], 1e-5 * std::abs(img.pixels[i]) + 1e-6)
+        << i;
+    innerTotal += innerPart.pixels[i];
+    total += img.pixels[i];
+  }
+  // Paths of 3 to 7 segments have inner strategies: a share well above zero and below one.
+  EXPECT_GT(innerTotal / total, 0.05);
+  EXPECT_LT(innerTotal / total, 0.5);
 }
 
 TEST(BdptIntegrator, InnerModeKeepsExactlyTheInnerStrategies) {

@@ -1,7 +1,8 @@
 // tools/bench/equal_time.py --quick, as CI runs it: it exits 0, writes table.md, errors.csv and
 // each scene's plot and image sheet, and every error it reports is finite and positive (the
 // reference estimate where the scene has a reference and the mode is all paths, the two-render
-// estimate everywhere), with a positive time and sample count. No timing is asserted.
+// estimate everywhere), with a positive time and sample count. No timing is asserted. And the
+// same for tools/bench/error_split.py --quick.
 #include "common/paths.h"
 #include "common/scratch.h"
 #include <gtest/gtest.h>
@@ -74,6 +75,30 @@ TEST(EqualTimeBenchmark, QuickRunWritesItsFilesWithFinitePositiveErrors) {
       EXPECT_TRUE(finitePositive(r.at("nrmse_ref"))) << where << ": " << r.at("nrmse_ref");
       EXPECT_TRUE(finitePositive(r.at("relmse_ref"))) << where;
     }
+  }
+}
+
+// tools/bench/error_split.py --quick: it exits 0 and writes error-split.md and .csv, with a
+// finite positive pass time, variance (image, inner part, boundary part) and predicted ratio for
+// both integrators. No timing is asserted.
+TEST(ErrorSplit, QuickRunWritesFinitePositiveVariances) {
+  LP_REQUIRE_SHARED();
+  const lptest::ScratchDir out("error-split");
+  const std::string cmd = "/usr/bin/python3 " + lptest::sourceDir() + "/tools/bench/error_split.py --quick --build " +
+                          lptest::binaryDir() + " --shared " + lptest::sharedDir() + " --out " + out.path.string() +
+                          " > " + out.file("log.txt") + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream log(out.file("log.txt"));
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(status, 0) << text;
+  EXPECT_TRUE(std::filesystem::file_size(out.file("error-split.md")) > 500);
+  const auto rows = readCsv(out.file("error-split.csv"));
+  ASSERT_EQ(rows.size(), 2u) << "the Cornell box, bdpt and pcbpt";
+  for (const auto& r : rows) {
+    for (const char* column : {"seconds_per_pass", "v_all", "v_inner", "v_boundary", "inner_share", "predicted_all",
+                               "predicted_inner"})
+      EXPECT_TRUE(finitePositive(r.at(column))) << r.at("integrator") << " " << column << ": " << r.at(column);
+    EXPECT_LT(std::strtod(r.at("inner_share").c_str(), nullptr), 1.0) << r.at("integrator");
   }
 }
 

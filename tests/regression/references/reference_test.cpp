@@ -96,6 +96,10 @@ const char* exemption(const std::string& key) {
 // 4% of Tungsten's, and their total within 1%. Measured on the test's two 64-spp renders: path
 // total 1.0025, worst block 1.024; bdpt 1.0022, 1.021; Mitsuba's reference total 1.033, worst
 // block 1.175 (at the blinds), so it fails the check that lightpath passes.
+// The 4% per block was set for 64 spp or more; pcbpt's 16 (a group of 8 x 4, what CI affords)
+// leave noise of that size in a 40 x 30 block (measured: total 1.0066, worst block 1.050), so an
+// exempt case under this spp is skipped without rendering.
+constexpr uint32_t kTungstenSpp = 64;
 struct TungstenCheck {
   int blockW = 40, blockH = 30;
   Mask missingShape{0, 0, 0, 0};  // blocks touching it are left out
@@ -266,10 +270,7 @@ void checkExemptCase(const RefCase& c, const GroupOutcome& group, const char* wh
               << ", worst block " << ours.worstBlock << "; Mitsuba's bdpt reference total " << mitsuba.total
               << ", worst block " << mitsuba.worstBlock << "\n";
     EXPECT_FALSE(mitsuba.pass) << "the exemption rests on Mitsuba's bdpt reference disagreeing with Tungsten";
-    // The 4% per block was set for 64 spp or more; pcbpt's 16 (a group of 8 x 4, what CI affords)
-    // leave noise of that size in a 40 x 30 block (measured: total 1.0066, worst block 1.050), so
-    // there it is printed only.
-    if (c.spp >= 64) EXPECT_TRUE(ours.pass) << "lightpath must agree with Tungsten where the reference is exempt";
+    EXPECT_TRUE(ours.pass) << "lightpath must agree with Tungsten where the reference is exempt";
   }
   if (::testing::Test::HasFailure()) return;
   std::cout << c << ": block ratio " << group.result.ratio << ", mean ratios " << group.result.meanRatio[0] << " "
@@ -288,6 +289,12 @@ TEST_P(ReferenceTest, BiasTestAgainstMitsuba) {
   r.scene = lptest::sharedDir() + "/scenes/" + row.bench;
   r.integrator = c.integrator;
   r.spp = c.spp;
+  if (const char* why = exemption(c.key); why && c.spp < kTungstenSpp) {
+    // Its one group could only print numbers (the Tungsten check needs kTungstenSpp): rendering
+    // it would cost CI minutes for a test that asserts nothing about our image.
+    GTEST_SKIP() << why << "; at " << c.spp << " spp (under " << kTungstenSpp
+                 << ") the Tungsten check cannot judge this integrator, so the case is not rendered";
+  }
   const GroupOutcome first = judgeGroup(c, ref, r, 1);
   if (const char* why = exemption(c.key)) {
     // An exempt case gets one group: its numbers are printed and its second opinion checked.
@@ -332,10 +339,13 @@ const std::vector<BenchScene>& benchScenes() {
 // minutes the spp were halved where the test saw 1% with room to spare: bdpt on veach-mis (128
 // -> 64) and path and bdpt on both dining rooms (64 -> 32) still see 1% at these, except bdpt on
 // the area-light dining room's first group, which sees 2% (every case's seeds are fixed, so that
-// is what CI sees). living-room-2 keeps 64, which its
-// Tungsten check needs.
+// is what CI sees); path on veach-ajar (256 -> 128: block ratios 0.99 and 1.04, channel means
+// within 0.2%, the 1.01-scaled renders fail). path on veach-bidir keeps 256: at 128 its second
+// group's block ratio rose to 1.13 (1.03 at 256), too near the bound. living-room-2 keeps 64,
+// which its Tungsten check needs.
 uint32_t sppFor(const std::string& integrator, const BenchScene& scene) {
-  if (integrator == "path" && (scene.key == "veach-ajar" || scene.key == "veach-bidir")) return 256;
+  if (integrator == "path" && scene.key == "veach-bidir") return 256;
+  if (integrator == "path" && scene.key == "veach-ajar") return 128;
   const bool diningRoom = scene.key == "dining-room" || scene.key == "dining-room-arealight";
   if (integrator == "path") return diningRoom ? 32 : scene.spp;
   // bdpt sees 1% or less at these (1.005-1.01 on the Cornell box at 32 spp, veach-mis at 64).

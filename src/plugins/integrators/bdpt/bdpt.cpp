@@ -15,7 +15,9 @@ class BidirectionalPathTracer final : public Integrator {
   explicit BidirectionalPathTracer(const Properties& props) : options_(bidir::readBidirOptions(props)) {}
 
   void preprocess(const Scene& scene, const Sampler&) override {
-    images_.configure(scene.sensor().film(), options_.strategyImageLength());
+    // The parts split every path length alike, so the two add up to the image (strategy
+    // images stop at strategyImageLength): what pcbpt's two parts are, for comparing the two.
+    images_.configure(scene.sensor().film(), options_.strategyImageLength(), {"inner", "boundary"});
   }
 
   void renderSample(const Scene& scene, const Vec2i& pixel, Sampler& sampler, SampleSink& sink) const override {
@@ -25,6 +27,7 @@ class BidirectionalPathTracer final : public Integrator {
     const Subpaths paths = traceSubpaths(scene, pixel, sampler, options_, store, raster);
     MisPath mis{store.mis, 0};
     StrategyRecorder recorder(options_, StrategyCounts{options_.lightImage}, images_, sink, store.counts);
+    recorder.setPart(StrategyRecorder::InnerOrBoundary);
     runStrategies(scene, paths, raster, sampler, options_, StrategySet::All, mis, recorder);
     sink.add(raster, recorder.pixelValue());
   }
