@@ -57,6 +57,9 @@ THESIS = {
     "living-room-2-slit": ("The White Room", (0.130, 0.022, 5.90), (0.147, 0.013, 11.31)),
     "dining-room": ("The Dining Room", (0.022, 0.035, 0.63), (0.021, 0.011, 1.91)),
 }
+# The goals of the issue that asked for this benchmark: 1.5 times the thesis's E_B/E_P on Veach
+# Ajar and the White Room slit, at least 1.0 on the Dining Room with all paths (None: no goal).
+GOALS = {"veach-ajar": (1.80, 3.30), "living-room-2-slit": (8.85, 16.97), "dining-room": (1.0, None)}
 INTEGRATORS = {"all": ["bdpt", "pcbpt", "path"], "inner": ["bdpt", "pcbpt"]}
 # --sweep: pcbpt with one setting changed at a time from the thesis's (M = 100, K = 10) and our
 # uniform share 0.25, beside bdpt and the default pcbpt, all rendered in the same run.
@@ -240,6 +243,7 @@ def main():
         render_dir = args.renders or scratch
         os.makedirs(render_dir, exist_ok=True)
         stats = {}  # scene -> the statistics of pcbpt's first all-path render (time split)
+        settings = {}  # (scene, integrator) -> (its EXR header's integrator string, width, height)
         for scene in scenes:
             bench, key = SCENES[scene]
             scene_file = os.path.join(args.shared, "scenes", bench)
@@ -258,6 +262,10 @@ def main():
                             render(exe, scene_file, integrator, mode, seed, budget, checkpoints, args.threads, out)
                         files[(mode, integrator, seed)] = out
             reference = None
+            if key in refs and not all(os.path.isfile(p) for p in refs[key]):
+                print("equal_time: warning: %s's reference or one of its halves is missing (%s); its all-path errors "
+                      "come from the render pairs alone" % (scene, ", ".join(p for p in refs[key] if not os.path.isfile(p))),
+                      flush=True)
             if key in refs and all(os.path.isfile(p) for p in refs[key]):
                 ref, a, b = (images.read(p)[0] for p in refs[key])
                 reference = (ref, float(np.mean((a - b) ** 2)) / 4.0, (a - b) ** 2 / 4.0)
@@ -269,6 +277,9 @@ def main():
                         finals[(integrator, seed)], attr = images.read(files[(mode, integrator, seed)])
                         if mode == "all" and integrator == "pcbpt" and seed == 1:
                             stats[scene] = attr
+                        if mode == "all" and seed == 1:
+                            shape = finals[(integrator, seed)].shape
+                            settings[(scene, integrator)] = (attr.get("lightpath.integrator", "?"), shape[1], shape[0])
                 # One normaliser per scene and mode, shared by the integrators: the reference's
                 # mean, else the mean of the mode's final bdpt and pcbpt renders (path's fireflies
                 # would move it).
@@ -302,8 +313,13 @@ def main():
                                "nrmse_pair": nrmse(mse_pair, mean), "relmse_ref": rel_ref, "relmse_pair": rel_pair}
                         rows.append(row)
                         if t == budget:
-                            best = row["nrmse_ref"] if use_ref else row["nrmse_pair"]
-                            table[(scene, mode, integrator)] = (best, rel_ref if use_ref else rel_pair, row["seconds"], row["spp"])
+                            # Whole passes overrun the budget (pcbpt's longer passes by more): the
+                            # table compares errors scaled to exactly the budget, as an unbiased
+                            # render's would be (MSE proportional to 1 / time).
+                            over = row["seconds"] / budget if row["seconds"] > 0 else float("nan")
+                            best = (row["nrmse_ref"] if use_ref else row["nrmse_pair"]) * math.sqrt(over)
+                            table[(scene, mode, integrator)] = (best, (rel_ref if use_ref else rel_pair) * over,
+                                                                row["seconds"], row["spp"])
                             sheet[(mode, integrator)] = (imgs[0], best)
                             if use_ref:
                                 # Do the two estimates agree? Per 16x16 block, the reference estimate
@@ -332,7 +348,7 @@ def main():
         write_sweep(args.out, scenes, table, budget, args, measured, wall)
         print(open(os.path.join(args.out, args.sweep_file)).read())
         return
-    write_table(args.out, scenes, table, checks, budget, checkpoints, args, measured, stats, wall)
+    write_table(args.out, scenes, table, checks, budget, checkpoints, args, measured, stats, settings, wall)
     print(open(os.path.join(args.out, "table.md")).read())
     if not all(ok for *_, ok in checks):
         print("equal_time: the two error estimates DISAGREE for some all-path renders (see table.md)")
@@ -374,9 +390,10 @@ def write_sheet(out, scene, sheet, budget, has_reference):
     import matplotlib.pyplot as plt
     columns = ["reference", "bdpt", "pcbpt"]
     fig, axes = plt.subplots(2, 3, figsize=(12, 5.2))
+    # One exposure for the whole sheet (from the all-path reference), so that the inner-path row
+    # shows how much of the image the inner paths are.
+    exposure = 0.18 / max(float(np.mean(sheet[("all", "reference")][0])), 1e-12)
     for r, mode in enumerate(("all", "inner")):
-        ref = sheet[(mode, "reference")][0]
-        exposure = 0.18 / max(float(np.mean(ref)), 1e-12)  # the same exposure for every image of a row
         for c, name in enumerate(columns):
             ax = axes[r][c]
             ax.axis("off")
@@ -385,7 +402,7 @@ def write_sheet(out, scene, sheet, budget, has_reference):
             if name == "reference":
                 label = ("reference" if (mode == "all" and has_reference) else "mean of all renders") + ", " + mode
             else:
-                label = "%s, %s, %g s: nRMSE %.4f" % (name, mode, budget, err)
+                label = "%s, %s, %g s (seed 1): nRMSE %.4f (2 seeds)" % (name, mode, budget, err)
             ax.set_title(label, fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "%s-sheet.png" % scene), dpi=90)
@@ -412,7 +429,7 @@ def write_sweep(out, scenes, table, budget, args, measured, wall):
         f.write("\n".join(lines) + "\n")
 
 
-def write_table(out, scenes, table, checks, budget, checkpoints, args, measured, stats, wall):
+def write_table(out, scenes, table, checks, budget, checkpoints, args, measured, stats, settings, wall):
     lines = ["# Equal-time benchmark (Table 5.1 re-measured)", "",
              "- date: %s" % datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
              "- machine: %s" % machine(),
@@ -420,13 +437,15 @@ def write_table(out, scenes, table, checks, budget, checkpoints, args, measured,
              "- the whole run took %.1f min (renders, scene loads and this analysis)" % (wall / 60),
              "- budget: %g s per render (scene loading not counted), checkpoints %s s, %d seeds per integrator and mode, "
              "threads: %s" % (budget, ", ".join("%g" % c for c in checkpoints), args.seeds, args.threads or "all"),
-             "- settings: the bench files' (resolution, maxDepth); pcbpt as its EXR header says: %s" % (
-                 next(iter(stats.values())).get("lightpath.integrator", "?") if stats else "?"),
+             "- settings: the bench files' (resolution, maxDepth), as each integrator's EXR header says (table below); "
+             "pcbpt as the thesis (M = 100, K = 10, C = 0.04 W H, 6 neighbours) plus the uniform share 0.25 that "
+             "an unbiased result needs (the thesis had none)",
              "- error: nRMSE against the reference less its own noise where one exists (all paths), else from the two "
-             "renders (inner paths; the White Room slit); docs/benchmark.md", "",
+             "renders (inner paths; the White Room slit); docs/benchmark.md. Scaled to exactly the budget "
+             "(x sqrt(seconds / budget)), since whole passes overrun it by different amounts", "",
              "| scene | BDPT | PCBPT | E_B/E_P | BDPT inner | PCBPT inner | E_B/E_P inner | thesis E_B/E_P | thesis inner "
-             "| path | spp bdpt / pcbpt / path | spp inner bdpt / pcbpt |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| E_B/E_P by relMSE, all / inner | path | spp bdpt / pcbpt / path | spp inner bdpt / pcbpt |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     avg = {k: [] for k in ("b", "p", "r", "bi", "pi", "ri")}
     for scene in scenes:
         b, p = table[(scene, "all", "bdpt")], table[(scene, "all", "pcbpt")]
@@ -437,19 +456,38 @@ def write_table(out, scenes, table, checks, budget, checkpoints, args, measured,
             for k, v in (("b", b[0]), ("p", p[0]), ("r", ratio(b[0], p[0])), ("bi", bi[0]), ("pi", pi[0]),
                          ("ri", ratio(bi[0], pi[0]))):
                 avg[k].append(v)
-        lines.append("| %s | %.4f | %.4f | %.2f | %.4f | %.4f | %.2f | %s | %s | %.4f | %d / %d / %d | %d / %d |" % (
+        rel = [math.sqrt(ratio(x[1], y[1])) if ratio(x[1], y[1]) >= 0 else float("nan") for x, y in ((b, p), (bi, pi))]
+        lines.append("| %s | %.4f | %.4f | %.2f | %.4f | %.4f | %.2f | %s | %s | %.2f / %.2f | %.4f | %d / %d / %d | %d / %d |" % (
             scene, b[0], p[0], ratio(b[0], p[0]), bi[0], pi[0], ratio(bi[0], pi[0]),
-            "%.2f" % thesis[1][2] if thesis else "-", "%.2f" % thesis[2][2] if thesis else "-", pa[0],
+            "%.2f" % thesis[1][2] if thesis else "-", "%.2f" % thesis[2][2] if thesis else "-", rel[0], rel[1], pa[0],
             b[3], p[3], pa[3], bi[3], pi[3]))
     if avg["r"]:
         mean = {k: sum(v) / len(v) for k, v in avg.items()}
         full = len(avg["r"]) == 3
-        lines.append("| average of the thesis's scenes | %.4f | %.4f | %.2f | %.4f | %.4f | %.2f | %s | %s | | | |" % (
+        lines.append("| average of the thesis's scenes | %.4f | %.4f | %.2f | %.4f | %.4f | %.2f | %s | %s | | | | |" % (
             mean["b"], mean["p"], mean["r"], mean["bi"], mean["pi"], mean["ri"],
             "2.60" if full else "-", "5.14" if full else "-"))
     lines += ["", "E_B/E_P: BDPT's nRMSE over PCBPT's at equal time (above 1: PCBPT better). The spp columns are the "
               "passes each integrator reached in the budget (two seeds' mean); bdpt's over pcbpt's is what a pcbpt pass "
-              "costs in bdpt passes (its overhead, all that matters on the Cornell box)."]
+              "costs in bdpt passes (its overhead, all that matters on the Cornell box). E_B/E_P by relMSE: the square root "
+              "of bdpt's relMSE over pcbpt's (comparable with the nRMSE ratio)."]
+    goals = [s for s in scenes if s in GOALS]
+    if goals:
+        lines += ["", "Against the goals (1.5 times the thesis's E_B/E_P on Veach Ajar and the White Room slit, at least "
+                  "1.0 on the Dining Room with all paths); ours / goal below 1: short by that factor:", "",
+                  "| scene | goal all | ours all | ours / goal | goal inner | ours inner | ours / goal |",
+                  "|---|---|---|---|---|---|---|"]
+        for scene in goals:
+            ga, gi = GOALS[scene]
+            ra = ratio(table[(scene, "all", "bdpt")][0], table[(scene, "all", "pcbpt")][0])
+            ri = ratio(table[(scene, "inner", "bdpt")][0], table[(scene, "inner", "pcbpt")][0])
+            lines.append("| %s | %.2f | %.2f | %.2f | %s | %.2f | %s |" % (
+                scene, ga, ra, ra / ga, "%.2f" % gi if gi else "-", ri, "%.2f" % (ri / gi) if gi else "-"))
+    if settings:
+        lines += ["", "Resolution and settings per scene (each integrator's EXR header, its first all-path render):", "",
+                  "| scene | resolution | integrator |", "|---|---|---|"]
+        for (scene, integrator), (text, w, h) in settings.items():
+            lines.append("| %s | %d x %d | %s |" % (scene, w, h, text))
     if stats:
         lines += ["", "pcbpt's time split per pass (its first all-path render; seconds, all threads) and cache:", "",
                   "| scene | passes | emitter paths | cache paths | CDF build | pixels | records | pool | cache MB |",

@@ -59,8 +59,21 @@ TEST(EqualTimeBenchmark, QuickRunWritesItsFilesWithFinitePositiveErrors) {
   }
   std::ifstream table(out.file("table.md"));
   const std::string md((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
-  EXPECT_NE(md.find("| veach-ajar |"), std::string::npos) << md;
   EXPECT_NE(md.find("E_B/E_P"), std::string::npos);
+  // Table 5.1's row of each scene: BDPT, PCBPT, E_B/E_P, then the same for inner paths, all
+  // finite and positive.
+  for (const std::string scene : {"veach-ajar", "cornell-box"}) {
+    const size_t at = md.find("| " + scene + " | ");
+    ASSERT_NE(at, std::string::npos) << scene << "\n" << md;
+    std::stringstream row(md.substr(at + 1, md.find('\n', at) - at - 1));
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(row, cell, '|');) {
+      const size_t first = cell.find_first_not_of(' ');
+      cells.push_back(first == std::string::npos ? "" : cell.substr(first, cell.find_last_not_of(' ') - first + 1));
+    }
+    ASSERT_GE(cells.size(), 7u) << scene;
+    for (size_t i = 1; i <= 6; ++i) EXPECT_TRUE(finitePositive(cells[i])) << scene << " column " << i << ": " << cells[i];
+  }
 
   const auto rows = readCsv(out.file("errors.csv"));
   // 2 scenes x (3 integrators all + 2 inner) x (3 checkpoints + the budget).
