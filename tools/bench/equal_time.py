@@ -434,7 +434,9 @@ def write_table(out, scenes, table, checks, budget, checkpoints, args, measured,
              "- date: %s" % datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
              "- machine: %s" % machine(),
              "- commit: %s" % measured,
-             "- the whole run took %.1f min (renders, scene loads and this analysis)" % (wall / 60),
+             "- the whole run took %.1f min (renders, scene loads and this analysis)" % (wall / 60) if not args.reuse else
+             "- analysis of renders kept by an earlier run (--reuse; the EXRs do not record the commit that made them), "
+             "%.1f min" % (wall / 60),
              "- budget: %g s per render (scene loading not counted), checkpoints %s s, %d seeds per integrator and mode, "
              "threads: %s" % (budget, ", ".join("%g" % c for c in checkpoints), args.seeds, args.threads or "all"),
              "- settings: the bench files' (resolution, maxDepth), as each integrator's EXR header says (table below); "
