@@ -413,7 +413,8 @@ def write_sweep(out, scenes, table, budget, args, measured, wall):
     lines = ["# pcbpt settings at equal time (one changed at a time)", "",
              "- date: %s" % datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
              "- machine: %s" % machine(), "- commit: %s" % measured,
-             "- the whole run took %.1f min" % (wall / 60),
+             "- the whole run took %.1f min" % (wall / 60) if not args.reuse else
+             "- analysis of renders kept by an earlier run (--reuse; the EXRs do not record the commit that made them)",
              "- budget: %g s per render, %d seeds per setting and mode, threads: %s; errors as in table.md" % (
                  budget, args.seeds, args.threads or "all"), "",
              "E_B/E: bdpt's nRMSE over the setting's (above 1: better than bdpt); spp: passes reached.", "",
