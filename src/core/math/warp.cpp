@@ -43,13 +43,6 @@ Vec3 squareToUniformCone(const Point2& u, float cosThetaMax) {
   return {std::cos(phi) * sinTheta, std::sin(phi) * sinTheta, cosTheta};
 }
 
-Vec3 squareToUniformConeOfHeight(const Point2& u, float h) {
-  const float oneMinusCos = u.x * h;
-  const float sinTheta = safeSqrt(oneMinusCos * (2.f - oneMinusCos));
-  const float phi = 2.f * Pi * u.y;
-  return {std::cos(phi) * sinTheta, std::sin(phi) * sinTheta, 1.f - oneMinusCos};
-}
-
 Point2 squareToUniformTriangle(const Point2& u) {
   const float su0 = std::sqrt(u.x);
   return {1.f - su0, u.y * su0};

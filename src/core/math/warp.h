@@ -21,10 +21,10 @@ inline float squareToUniformSpherePdf() { return Inv4Pi; }
 // Uniform directions in the cone around +z with cos(theta) >= cosThetaMax.
 Vec3 squareToUniformCone(const Point2& u, float cosThetaMax);
 inline float squareToUniformConePdf(float cosThetaMax) { return 1.f / (2.f * Pi * (1.f - cosThetaMax)); }
-// The same cone given by its height h = 1 - cos(theta_max), for narrow cones: cos(theta_max)
-// itself rounds to 1 in float once theta_max < ~3e-4 (a small sphere seen from afar), where h
-// is still exact (h = sin^2 / (1 + cos)). cos(theta) = 1 - u.x h, so no 1 - cos is ever formed.
-Vec3 squareToUniformConeOfHeight(const Point2& u, float h);
+// The density of the same cone given by its height h = 1 - cos(theta_max), for narrow cones:
+// cos(theta_max) itself rounds to 1 in float once theta_max < ~3e-4 (a small sphere seen from
+// afar), where h is still exact (h = sin^2 / (1 + cos)). The sphere samples such cones itself,
+// in double (shape/sphere.cpp).
 inline float uniformConeOfHeightPdf(float h) { return 1.f / (2.f * Pi * h); }
 
 // Uniform barycentrics (b0, b1) on a triangle (Pharr et al., PBRT 3rd ed., 13.6.5).

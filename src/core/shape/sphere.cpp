@@ -80,31 +80,43 @@ class SphereShape final : public Shape {
 
   // The cone's height 1 - cos(theta_max) = sin^2 / (1 + cos), exact for a sphere of any
   // smallness (see warp.h); in double, since d^2 - r^2 loses r^2 in float when r << d.
-  static float coneHeight(double radius2, double dist2) {
+  static double coneHeight(double radius2, double dist2) {
     const double sin2 = radius2 / dist2;
-    return float(sin2 / (1.0 + std::sqrt(std::max(0.0, 1.0 - sin2))));
+    return sin2 / (1.0 + std::sqrt(std::max(0.0, 1.0 - sin2)));
   }
 
+  // Uniform in the cone the sphere subtends (PBRT 3rd ed., 14.2.2), the point found from the
+  // sampled angles in double rather than by intersecting a float direction with the sphere: a
+  // unit vector in float is off by ~1e-7 in length, which moves b^2 - (d^2 - r^2) by ~1e-7 d^2,
+  // more than r^2 itself once r < ~1e-3 d, and pushed most samples to the silhouette. bdpt's
+  // weights depend on where on the cap the point lies, so that made its image too bright (the
+  // value, Le times the solid angle, does not).
   bool sampleDirect(const Point3& ref, const Point2& u, PositionSample& ps, float& pdfSolidAngle) const override {
     const glm::dvec3 toCenter = glm::dvec3(center_) - glm::dvec3(ref);
     const double dist2 = glm::dot(toCenter, toCenter), radius2 = double(radius_) * double(radius_);
     if (dist2 <= radius2 * 1.00001) return Shape::sampleDirect(ref, u, ps, pdfSolidAngle);
     const double dist = std::sqrt(dist2);
-    const float h = coneHeight(radius2, dist2);
-    const Frame frame(Vec3(toCenter / dist));
-    const glm::dvec3 dir(frame.toWorld(warp::squareToUniformConeOfHeight(u, h)));
-    // Nearest intersection of the sampled direction with the sphere (robust near grazing angles),
-    // in double: with r << d, b^2 and d^2 - r^2 agree to more digits than a float has.
-    const double b = glm::dot(dir, toCenter);
-    const double disc = std::max(0.0, b * b - (dist2 - radius2));
-    const double t = b - std::sqrt(disc);
-    const Vec3 local(glm::normalize(glm::dvec3(ref) + t * dir - glm::dvec3(center_)));
+    const double h = coneHeight(radius2, dist2);
+    const double oneMinusCos = double(u.x) * h, phi = 2.0 * double(Pi) * double(u.y);
+    const double sin2 = oneMinusCos * (2.0 - oneMinusCos), cosTheta = 1.0 - oneMinusCos;
+    const double sinTheta = std::sqrt(sin2);
+    // The nearer intersection along the direction: t = d cos - sqrt(r^2 - d^2 sin^2). With w the
+    // axis from ref to the centre, the point relative to the centre is t dir - d w: its part
+    // along w, t cos - d = -(d sin^2 + cos sqrt(...)), is formed without cancellation.
+    const double root = std::sqrt(std::max(0.0, radius2 - dist2 * sin2));
+    const double t = dist * cosTheta - root;
+    const glm::dvec3 w = toCenter / dist;
+    glm::dvec3 a = std::abs(w.x) > 0.9 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(1.0, 0.0, 0.0);
+    a = glm::normalize(glm::cross(w, a));
+    const glm::dvec3 b = glm::cross(w, a);
+    const glm::dvec3 rel = t * sinTheta * (std::cos(phi) * a + std::sin(phi) * b) - (dist * sin2 + cosTheta * root) * w;
+    const Vec3 local(glm::normalize(rel));
     ps.p = center_ + radius_ * local;
     ps.n = flip_ ? -local : local;
     ps.prim = 0;
     ps.b = Point2(0.f);
     ps.pdf = 1.f / area();
-    pdfSolidAngle = warp::uniformConeOfHeightPdf(h);
+    pdfSolidAngle = warp::uniformConeOfHeightPdf(float(h));
     return std::isfinite(pdfSolidAngle) && pdfSolidAngle > 0.f;
   }
 
@@ -112,7 +124,7 @@ class SphereShape final : public Shape {
     const glm::dvec3 toCenter = glm::dvec3(center_) - glm::dvec3(ref);
     const double dist2 = glm::dot(toCenter, toCenter), radius2 = double(radius_) * double(radius_);
     if (dist2 <= radius2 * 1.00001) return Shape::pdfDirect(ref, p, n);
-    return warp::uniformConeOfHeightPdf(coneHeight(radius2, dist2));
+    return warp::uniformConeOfHeightPdf(float(coneHeight(radius2, dist2)));
   }
 
   std::string toString() const override {

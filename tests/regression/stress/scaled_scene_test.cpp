@@ -120,13 +120,15 @@ std::string smallSphereScene(double radius) {
   return s.str();
 }
 
-// The path tracer only: bdpt and pcbpt are 2% (radius 1e-3) to 5% (1e-4) too bright here, with
-// next-event estimation and not without it (sampleDirect=false agrees with path to 0.05%): their
-// MIS weights for a sphere light stop summing to one as the sphere shrinks (open; the note of
-// the hostile-input issue has the measurements).
-TEST(SmallSphereLight, OfConstantPowerLightsTheRoomAlikeForThePathTracer) {
-  const std::string integrator = "path";
-  lptest::ScratchDir dir("small-sphere");
+// Every integrator. bdpt and pcbpt were 2% (radius 1e-3) to 5% (1e-4) too bright here while
+// the sphere's cone sampling intersected a float direction with the sphere: the sampled points
+// crowded onto the silhouette, the value (Le times the solid angle) stayed right, but bdpt's MIS
+// weights, which depend on the point's cosine, did not (stat/shape has the sampling test).
+class SmallSphereLight : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SmallSphereLight, OfConstantPowerLightsTheRoomAlike) {
+  const std::string integrator = GetParam();
+  lptest::ScratchDir dir("small-sphere-" + integrator);
   const std::string middle = dir.file("middle.xml");
   std::ofstream(middle) << smallSphereScene(1e-3);
   lptest::RenderRequest r;
@@ -151,5 +153,6 @@ TEST(SmallSphereLight, OfConstantPowerLightsTheRoomAlikeForThePathTracer) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, ScaledScene, ::testing::Values("path", "bdpt", "pcbpt"));
+INSTANTIATE_TEST_SUITE_P(Integrators, SmallSphereLight, ::testing::Values("path", "bdpt", "pcbpt"));
 
 }  // namespace

@@ -12,10 +12,15 @@
 // - the disk's radius drawn linearly (r = u, not sqrt(u)): chi2 74037 (dof 27) and 14420 (dof 6);
 // - the sphere's inside test removed (cone sampling from inside): chi2 2.2e5 and 1.2e7 (dof 199).
 #include "common/shape_hits.h"
+#include "core/math/rng.h"
 #include "core/plugin/plugin.h"
 #include "stat/common/chi2.h"
+#include <boost/math/distributions/chi_squared.hpp>
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -90,6 +95,54 @@ TEST(ShapeDirectSampling, SphereSeenFromInsideIsSampledByArea) {
   const lptest::ShapeUnderTest s(makeShape("sphere", Transform::translate(Vec3(0.2f, 0.f, -0.1f)), 0.8f));
   expectChi2(s, Point3(0.25f, 0.05f, -0.1f), 5, "sphere, from near its centre");
   expectChi2(s, Point3(0.2f, 0.6f, 0.3f), 6, "sphere, from inside near its wall");
+}
+
+// Where on the cap the sphere's cone sampling puts its points. A direction at angle theta from
+// the axis meets the sphere where the normal makes gamma with the way back to ref, with
+// sin(gamma) = d sin(theta) / r, so u (1 - cos(theta) = u h, h = 1 - cos(theta_max)) follows from
+// the point: u = (1 - cos^2 gamma)(2 - h) / (1 + sqrt(1 - h (1 - cos^2 gamma)(2 - h))), which
+// must be uniform. The direction test above cannot see this: the directions were right when the
+// points were not. The earlier code, which intersected a float direction with the sphere, fails
+// it with chi2 239, 9.97e5 and 1.10e6 at radii 1e-2, 1e-4 and 1e-5 (most points pushed onto the
+// silhouette, which bdpt's weights depend on; tests/regression/stress shows the image).
+TEST(ShapeDirectSampling, SmallSphereConeSamplesAreUniformOverTheVisibleCap) {
+  const Point3 centre(0.f, 2.f, 3.5f), ref(0.3f, 0.f, 1.7f);
+  const glm::dvec3 toCentre = glm::dvec3(centre) - glm::dvec3(ref);
+  const double dist2 = glm::dot(toCentre, toCentre);
+  const int bins = 20;
+  const int64_t n = 100000;
+  const double threshold = [&] {  // p = 0.01 over the three radii (Sidak)
+    boost::math::chi_squared dist(bins - 1);
+    return boost::math::quantile(boost::math::complement(dist, 1.0 - std::pow(0.99, 1.0 / 3.0)));
+  }();
+  for (const float radius : {1e-2f, 1e-4f, 1e-5f}) {
+    const lptest::ShapeUnderTest s(makeShape("sphere", Transform::translate(Vec3(centre)), radius));
+    const double sin2Max = double(radius) * radius / dist2;
+    const double h = sin2Max / (1.0 + std::sqrt(1.0 - sin2Max));
+    lp::PCG32 rng(11, 1);
+    std::vector<int64_t> counts(bins, 0);
+    int64_t failed = 0;
+    for (int64_t i = 0; i < n; ++i) {
+      lp::PositionSample ps;
+      float pdf = 0.f;
+      if (!s.shape->sampleDirect(ref, lp::Point2(rng.nextFloat(), rng.nextFloat()), ps, pdf)) {
+        ++failed;
+        continue;
+      }
+      const glm::dvec3 back = glm::normalize(glm::dvec3(ref) - glm::dvec3(ps.p));
+      const double cosGamma = glm::dot(glm::dvec3(ps.n), back);
+      const double x = (1.0 - cosGamma * cosGamma) * (2.0 - h);
+      const double u = x / (1.0 + std::sqrt(std::max(0.0, 1.0 - h * x)));
+      ++counts[std::clamp(int(u * bins), 0, bins - 1)];
+    }
+    double chi2 = 0.0;
+    const double expected = double(n - failed) / bins;
+    for (int64_t c : counts) chi2 += (double(c) - expected) * (double(c) - expected) / expected;
+    std::printf("  sphere of radius %g at distance %.2f: chi2 %.1f (dof %d, threshold %.1f), failed %lld\n",
+                double(radius), std::sqrt(dist2), chi2, bins - 1, threshold, static_cast<long long>(failed));
+    EXPECT_LT(chi2, threshold) << "radius " << radius;
+    EXPECT_EQ(failed, 0) << "radius " << radius;
+  }
 }
 
 }  // namespace
