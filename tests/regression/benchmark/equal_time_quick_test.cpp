@@ -42,16 +42,23 @@ bool finitePositive(const std::string& text) {
   return !text.empty() && *end == '\0' && std::isfinite(v) && v > 0.0;
 }
 
-TEST(EqualTimeBenchmark, QuickRunWritesItsFilesWithFinitePositiveErrors) {
-  LP_REQUIRE_SHARED();
-  const lptest::ScratchDir out("equal-time");
-  const std::string cmd = "/usr/bin/python3 " + lptest::sourceDir() + "/tools/bench/equal_time.py --quick --build " +
+// Runs tools/bench/<script> --quick with this build and ../shared, writing into `out`; returns
+// the exit status, with the script's output in `log`.
+int runQuick(const std::string& script, const lptest::ScratchDir& out, std::string& log) {
+  const std::string cmd = "/usr/bin/python3 " + lptest::sourceDir() + "/tools/bench/" + script + " --quick --build " +
                           lptest::binaryDir() + " --shared " + lptest::sharedDir() + " --out " + out.path.string() +
                           " > " + out.file("log.txt") + " 2>&1";
   const int status = std::system(cmd.c_str());
-  std::ifstream log(out.file("log.txt"));
-  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-  ASSERT_EQ(status, 0) << text;
+  std::ifstream in(out.file("log.txt"));
+  log.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return status;
+}
+
+TEST(EqualTimeBenchmark, QuickRunWritesItsFilesWithFinitePositiveErrors) {
+  LP_REQUIRE_SHARED();
+  const lptest::ScratchDir out("equal-time");
+  std::string text;
+  ASSERT_EQ(runQuick("equal_time.py", out, text), 0) << text;
 
   for (const char* scene : {"veach-ajar", "cornell-box"}) {
     for (const std::string suffix : {"-error-vs-time.png", "-sheet.png"})
@@ -97,13 +104,8 @@ TEST(EqualTimeBenchmark, QuickRunWritesItsFilesWithFinitePositiveErrors) {
 TEST(ErrorSplit, QuickRunWritesFinitePositiveVariances) {
   LP_REQUIRE_SHARED();
   const lptest::ScratchDir out("error-split");
-  const std::string cmd = "/usr/bin/python3 " + lptest::sourceDir() + "/tools/bench/error_split.py --quick --build " +
-                          lptest::binaryDir() + " --shared " + lptest::sharedDir() + " --out " + out.path.string() +
-                          " > " + out.file("log.txt") + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream log(out.file("log.txt"));
-  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-  ASSERT_EQ(status, 0) << text;
+  std::string text;
+  ASSERT_EQ(runQuick("error_split.py", out, text), 0) << text;
   EXPECT_TRUE(std::filesystem::file_size(out.file("error-split.md")) > 500);
   const auto rows = readCsv(out.file("error-split.csv"));
   ASSERT_EQ(rows.size(), 2u) << "the Cornell box, bdpt and pcbpt";
