@@ -211,11 +211,8 @@ TEST(BdptIntegrator, PartImagesSplitInnerFromBoundaryPaths) {
   ASSERT_TRUE(full && inner);
   const Image img = bdpttest::render(*full, 8, 9);
   const Image innerImg = bdpttest::render(*inner, 8, 9);
-  Image innerPart, boundaryPart;
-  for (auto& [name, image] : full->integrator().extraImages(8)) {
-    if (name == "part-inner") innerPart = image;
-    if (name == "part-boundary") boundaryPart = image;
-  }
+  const Image innerPart = bdpttest::extraImage(*full, 8, "part-inner");
+  const Image boundaryPart = bdpttest::extraImage(*full, 8, "part-boundary");
   ASSERT_EQ(innerPart.pixels.size(), img.pixels.size());
   ASSERT_EQ(boundaryPart.pixels.size(), img.pixels.size());
   ASSERT_EQ(innerImg.pixels.size(), img.pixels.size());

@@ -35,4 +35,10 @@ lp::Image render(lp::Scene& scene, uint32_t spp, uint64_t seed) {
   return lptest::renderExpectingValidSamples(scene, options, scene.integrator().toString()).image;
 }
 
+lp::Image extraImage(const lp::Scene& scene, uint32_t passes, const std::string& name) {
+  for (auto& [imageName, image] : scene.integrator().extraImages(passes))
+    if (imageName == name) return image;
+  return {};
+}
+
 }  // namespace bdpttest

@@ -18,4 +18,8 @@ std::shared_ptr<lp::Scene> loadScene(const std::string& path, const lp::Defines&
 // NaN, Inf or negative fails the test (lptest::renderExpectingValidSamples).
 lp::Image render(lp::Scene& scene, uint32_t spp, uint64_t seed);
 
+// The integrator's extra image `name` (e.g. "part-inner") after `passes` passes; empty if it has
+// none of that name.
+lp::Image extraImage(const lp::Scene& scene, uint32_t passes, const std::string& name);
+
 }  // namespace bdpttest

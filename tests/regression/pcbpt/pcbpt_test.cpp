@@ -192,11 +192,8 @@ TEST(PcbptIntegrator, PartImagesAddUpToTheImage) {
                                    R"(<boolean name="strategies" value="true"/>)");
   ASSERT_TRUE(scene);
   const Image img = bdpttest::render(*scene, 8, 5);
-  Image cache, bdpt;
-  for (auto& [name, image] : scene->integrator().extraImages(8)) {
-    if (name == "part-cache") cache = image;
-    if (name == "part-bdpt") bdpt = image;
-  }
+  const Image cache = bdpttest::extraImage(*scene, 8, "part-cache");
+  const Image bdpt = bdpttest::extraImage(*scene, 8, "part-bdpt");
   ASSERT_EQ(cache.pixels.size(), img.pixels.size());
   ASSERT_EQ(bdpt.pixels.size(), img.pixels.size());
   double cacheTotal = 0, total = 0;
