@@ -10,6 +10,23 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# The sanitizer build of CI (tools/run-tests.sh): AddressSanitizer and UndefinedBehaviorSanitizer
+# everywhere, any report fatal. LIGHTPATH_FUZZ adds libFuzzer's coverage instrumentation and the
+# fuzz targets of tests/fuzz; it needs clang and implies the sanitizers.
+option(LIGHTPATH_SANITIZE "Build with ASan and UBSan (unit and stat tests only)" OFF)
+option(LIGHTPATH_FUZZ "Build the libFuzzer targets (clang; implies LIGHTPATH_SANITIZE)" OFF)
+if(LIGHTPATH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LIGHTPATH_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14 CC=clang-14")
+  endif()
+  set(LIGHTPATH_SANITIZE ON CACHE BOOL "" FORCE)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(LIGHTPATH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Every dependency is a Debian 12 package; nothing is downloaded at build time.
 find_package(embree 3 REQUIRED)
 find_package(OpenEXR 3 REQUIRED)

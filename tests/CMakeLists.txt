@@ -30,12 +30,26 @@ endfunction()
 # each is one group of tests. The glob is on the CMakeLists.txt files themselves and re-checked at
 # every build (CONFIGURE_DEPENDS), so a new test folder is built and run without re-running cmake
 # by hand, also when its CMakeLists.txt is written after the folder.
+# Folder names given as arguments are left out.
 function(lp_add_test_folders)
   file(GLOB lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
   foreach(cmakelists ${lists})
     get_filename_component(folder ${cmakelists} DIRECTORY)
-    add_subdirectory(${folder})
+    get_filename_component(folder_name ${folder} NAME)
+    if(NOT folder_name IN_LIST ARGN)
+      add_subdirectory(${folder})
+    endif()
   endforeach()
 endfunction()
 
-lp_add_test_folders()
+# The sanitizer build (LIGHTPATH_SANITIZE) runs the unit and stat tests: the regression renders
+# are minutes long already without the sanitizers' 2-3x. The fuzz targets need clang's libFuzzer
+# (LIGHTPATH_FUZZ).
+set(skipped_test_folders)
+if(LIGHTPATH_SANITIZE)
+  list(APPEND skipped_test_folders regression)
+endif()
+if(NOT LIGHTPATH_FUZZ)
+  list(APPEND skipped_test_folders fuzz)
+endif()
+lp_add_test_folders(${skipped_test_folders})

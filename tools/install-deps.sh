@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages lightpath builds against, if any are missing. Idempotent.
+# --sanitizer adds clang 14 and its runtimes (ASan, UBSan, libFuzzer) for the sanitizer build
+# of tools/run-tests.sh.
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
@@ -8,6 +10,12 @@ packages=(
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
 )
+if [ "${1:-}" = --sanitizer ]; then
+  packages+=(clang-14 libclang-rt-14-dev)
+elif [ $# -gt 0 ]; then
+  echo "usage: tools/install-deps.sh [--sanitizer]" >&2
+  exit 2
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

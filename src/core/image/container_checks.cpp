@@ -1,5 +1,7 @@
 // Truncation checks for PNG and JPEG. stb_image decodes a JPEG that stops mid-scan without a
-// complaint (the missing rows come out grey), so the container is walked here first.
+// complaint (the missing rows come out grey), so the container is walked here first. The walk
+// also checks the JPEG Huffman tables, which stb_image trusts: a table that declares more than
+// 256 codes made it write past its arrays (found by the bitmap fuzz target).
 #include "core/error.h"
 #include "core/image/image_io_internal.h"
 #include <algorithm>
@@ -12,6 +14,25 @@ uint32_t bigEndian32(const uint8_t* p) { return uint32_t(p[0]) << 24 | uint32_t(
 
 [[noreturn]] void truncated(const std::string& path, const std::string& format, const std::string& detail) {
   throw LoadError(format + " file '" + path + "' is truncated or corrupt: " + detail);
+}
+
+// A define-Huffman-tables segment (T.81, B.2.4.2): tables of a class/destination byte, 16 counts
+// of codes per length, and as many symbol bytes as the counts sum to, at most 256 of them.
+void checkHuffmanTables(const std::string& path, const std::vector<uint8_t>& bytes, size_t begin, size_t end) {
+  size_t offset = begin;
+  while (offset < end) {
+    const uint8_t classAndDestination = bytes[offset];
+    if ((classAndDestination >> 4) > 1 || (classAndDestination & 15) > 3)
+      truncated(path, "JPEG", "bad Huffman table id at byte " + std::to_string(offset));
+    if (offset + 17 > end) truncated(path, "JPEG", "Huffman table at byte " + std::to_string(offset) + " is cut short");
+    size_t symbols = 0;
+    for (size_t i = 1; i <= 16; ++i) symbols += bytes[offset + i];
+    if (symbols > 256)
+      truncated(path, "JPEG", "Huffman table at byte " + std::to_string(offset) + " declares " +
+                                  std::to_string(symbols) + " codes (at most 256)");
+    offset += 17 + symbols;
+  }
+  if (offset != end) truncated(path, "JPEG", "Huffman tables run past their segment");
 }
 
 }  // namespace
@@ -52,6 +73,7 @@ void requireCompleteJPEG(const std::string& path, const std::vector<uint8_t>& by
     if (offset + 2 > bytes.size()) break;
     const size_t length = size_t(bytes[offset]) << 8 | bytes[offset + 1];
     if (length < 2 || offset + length > bytes.size()) break;
+    if (marker == 0xC4) checkHuffmanTables(path, bytes, offset + 2, offset + length);
     offset += length;
     if (marker != 0xDA) continue;
     // Skip the entropy-coded scan up to the next real marker.

@@ -125,8 +125,11 @@ std::vector<std::string> PluginRegistry::available(ObjectKind kind) {
         if (it->path().extension() != ".so") continue;
         const std::string stem = it->path().stem().string();
         if (std::find(names.begin(), names.end(), stem) != names.end()) continue;
-        // Only list libraries of this kind: peek at the descriptor without keeping it loaded.
-        void* h = dlopen(it->path().c_str(), RTLD_LAZY | RTLD_LOCAL);
+        // Only list libraries of this kind: peek at the descriptor. The handle is closed, but the
+        // library stays mapped (RTLD_NODELETE): unmapping code that registered itself elsewhere
+        // in the process (the coverage counters of the fuzz build do) would leave those
+        // pointers dangling.
+        void* h = dlopen(it->path().c_str(), RTLD_LAZY | RTLD_LOCAL | RTLD_NODELETE);
         if (!h) continue;
         using DescriptorFn = const PluginDescriptor* (*)();
         auto fn = reinterpret_cast<DescriptorFn>(dlsym(h, "lightpath_plugin_descriptor"));

@@ -6,3 +6,8 @@ lp_add_test(test_image LABELS unit SOURCES
 target_include_directories(test_image PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(test_image PRIVATE OpenEXR::OpenEXR)
 add_dependencies(test_image lpdiff)
+# stb_image_write's JPEG encoder shifts negative ints left (undefined before C++20, meant as a
+# multiplication); that third-party code is exempt from that one check of the sanitizer build.
+if(LIGHTPATH_SANITIZE)
+  set_source_files_properties(stb_writer.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=shift-base)
+endif()

@@ -67,6 +67,27 @@ TEST(TruncatedFiles, TrailingBytesAfterTheEndMarkerAreAccepted) {
   EXPECT_EQ(lp::readImage(dir.file("b.jpg")).width, 16);
 }
 
+TEST(CorruptFiles, JpegHuffmanTableWithMoreThan256CodesIsALoadError) {
+  // stb_image trusts the counts of a define-Huffman-table segment; 272 codes made it write past
+  // its 257-entry array (found by the bitmap fuzz target). The segment here is well formed
+  // otherwise: its length matches the 17 + 272 bytes of its one table.
+  ScratchDir dir;
+  std::vector<uint8_t> grey(16 * 16, 90);
+  ASSERT_TRUE(stbi_write_jpg(dir.file("a.jpg").c_str(), 16, 16, 1, grey.data(), 90));
+  std::vector<uint8_t> bytes = imagetest::fileBytes(dir.file("a.jpg"));
+  std::vector<uint8_t> table = {0xFF, 0xC4, 0x01, 0x23, 0x00};  // length 2 + 17 + 272 = 291
+  for (int length = 1; length <= 16; ++length) table.push_back(length > 8 ? 34 : 0);
+  table.insert(table.end(), 272, 0x01);
+  bytes.insert(bytes.begin() + 2, table.begin(), table.end());
+  imagetest::writeBytes(dir.file("b.jpg"), bytes, bytes.size());
+  try {
+    (void)lp::readImage(dir.file("b.jpg"));
+    ADD_FAILURE() << "read a JPEG whose Huffman table has 272 codes";
+  } catch (const lp::LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("declares 272 codes (at most 256)"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MissingFiles, AreLoadErrorsNamingThePath) {
   ScratchDir dir;
   for (const std::string name : {"absent.exr", "absent.png", "absent.jpg", "absent.hdr"})

@@ -67,14 +67,16 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
-// The line after "Build and run all tests" in README.md's fenced block.
+// The first line of the fenced block after "Build and run all tests" in README.md.
 std::string readmeTestCommand() {
   std::istringstream readme(readFile(lptest::sourceDir() + "/README.md"));
   std::string line;
-  bool seen = false;
+  bool seen = false, inBlock = false;
   while (std::getline(readme, line)) {
     if (line.rfind("Build and run all tests", 0) == 0) seen = true;
-    if (seen && line.rfind("tools/install-deps.sh", 0) == 0) return line;
+    if (!seen) continue;
+    if (inBlock) return line;
+    if (line.rfind("```", 0) == 0) inBlock = true;
   }
   return "";
 }

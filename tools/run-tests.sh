@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# All of lightpath's tests, from set-up on a fresh Debian 12 machine (README, "Build and run all
+# tests"; CI runs exactly this through .ci/run):
+#  1. the release build and every test (ctest labels unit, stat, regression, slow);
+#  2. the sanitizer build (clang 14, AddressSanitizer + UndefinedBehaviorSanitizer, any report
+#     fatal) with the unit and stat tests and the libFuzzer targets, each fuzzed for
+#     LIGHTPATH_FUZZ_SECONDS (default 60) on seeds from tests/fuzz/seeds and ../shared.
+# Stage 2 alone: tools/run-tests.sh --sanitizer-only.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+stages=(release sanitizer)
+if [ "${1:-}" = --sanitizer-only ]; then
+  stages=(sanitizer)
+elif [ $# -gt 0 ]; then
+  echo "usage: tools/run-tests.sh [--sanitizer-only]" >&2
+  exit 2
+fi
+
+tools/install-deps.sh --sanitizer
+for stage in "${stages[@]}"; do
+  case $stage in
+    release)
+      cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+      cmake --build build -j2
+      ctest --test-dir build --output-on-failure -j2
+      ;;
+    sanitizer)
+      CC=clang-14 CXX=clang++-14 cmake -S . -B build-sanitizer -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DLIGHTPATH_FUZZ=ON -DLIGHTPATH_FUZZ_SECONDS="${LIGHTPATH_FUZZ_SECONDS:-60}"
+      cmake --build build-sanitizer -j2
+      ctest --test-dir build-sanitizer --output-on-failure -j2
+      ;;
+  esac
+done
