@@ -71,19 +71,23 @@ struct Mask {
 // about 0.25 mm apart; Mitsuba 0.6's BDPT stops connection rays at (1 - 1e-3) of their length and
 // starts rays 1e-4 x |position| off the surface, so connections into the slab skip the front
 // layer and see the slab's lossless inside: the blinds at ~4.7 where 0.978-opaque layers allow
-// ~1, the room 3% brighter). Its path reference (refs-path.tsv) agrees with ours in the mean
-// (0.997) but sits 0.34% apart coherently, which 4x4 blocks at 2 x 512 spp see (ratios 1.6):
-// with every bitmap texture replaced by a constant the two agree (1.09), so the difference is
-// in texture filtering (Mitsuba's path tracer filters first-hit lookups trilinearly over the
-// ray-differential footprint, its mip levels chosen by the ellipse's major radius; ours and
-// Mitsuba's bdpt read level 0 bilinearly). lightpath's path and bdpt agree with each other, and
-// with Bitterli's independent Tungsten render of the scene to about 1% outside the missing
-// radiator (checked below, where Mitsuba's bdpt reference must fail the same check). The
+// ~1, the room 3% brighter). Its path reference (refs-path.tsv) is 0.28% brighter than ours in
+// the mean, growing with path length (0.06% at maxDepth 2, 0.13% at 5), which 4x4 blocks at
+// 2 x 512 spp see (ratios 1.6). The cause is Mitsuba's data file for roughplastic's GGX
+// interior diffuse transmittance, 0.36% low (tests/stat/rough/ggx_interior_transmittance_test:
+// 10 standard errors below an independent Monte Carlo estimate, which ours matches): the
+// scene's "WhitePaint" (GGX roughplastic, diffuse 1, nonlinear, 21 shapes) then reflects 0.37%
+// more per bounce in Mitsuba. With our value scaled to Mitsuba's in an experiment the means came
+// to 0.9994. Not texture filtering, as first thought: Mitsuba's own render with every texture
+// bilinear equals its trilinear reference (16x16 ratio 0.99, means to 1e-5), and textures
+// replaced by their mean colour in both renderers leave the 0.28% (docs/pcbpt.md). lightpath's
+// path and bdpt agree with each other, and with Bitterli's independent Tungsten render of the
+// scene to about 1% outside the missing radiator (checked below, where Mitsuba's bdpt reference must fail the same check). The
 // numbers against the path reference are printed.
 const char* exemption(const std::string& key) {
   if (key == "living-room-2")
-    return "Mitsuba's bdpt reference is wrong at the blinds and its path reference filters textures differently, "
-           "see the comment above";
+    return "Mitsuba's bdpt reference is wrong at the blinds and its path reference is 0.28% bright from its "
+           "GGX roughplastic table, see the comment above";
   return nullptr;
 }
 
