@@ -67,7 +67,19 @@ int renderScene(const std::string& path, const app::Options& o, const app::Outpu
   // cannot be written, and must never overwrite a file the scene reads.
   if (!o.checkOnly) app::checkOutputs(out, *root);
   app::addDefaultIntegrator(*root);
-  std::shared_ptr<Scene> scene = buildScene(root);
+  std::shared_ptr<Scene> scene;
+  if (o.checkOnly) {
+    // --check reports every problem it can find, not only the first (builder.h).
+    std::vector<LoadError> errors;
+    scene = buildSceneReportingAll(root, errors);
+    if (!errors.empty()) {
+      for (const auto& e : errors) std::cerr << e.describe() << "\n";
+      std::cerr << "lightpath: " << errors.size() << " problem(s) in " << path << "\n";
+      return 1;
+    }
+  } else {
+    scene = buildScene(root);
+  }
   Sampler& sampler = scene->sensor().sampler();
   if (o.seed) sampler.setSeed(*o.seed);
   if (o.spp) sampler.setSampleCount(int(*o.spp));

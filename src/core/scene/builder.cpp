@@ -3,16 +3,53 @@
 #include "core/log.h"
 #include "core/plugin/plugin.h"
 #include <map>
+#include <set>
 
 namespace lp {
 
 namespace {
+
+// Thrown when an object needs one whose error has already been reported (--check goes on after
+// an error; the objects that depend on the failed one add nothing new).
+struct AlreadyReported {};
 
 class Builder {
  public:
   ObjectPtr instantiate(const XmlNodePtr& node) {
     auto it = built_.find(node.get());
     if (it != built_.end()) return it->second;
+    if (failed_.count(node.get())) throw AlreadyReported{};
+    try {
+      return create(node);
+    } catch (...) {
+      failed_.insert(node.get());
+      inProgress_.erase(node.get());
+      throw;
+    }
+  }
+
+  // Every top-level object of the scene in turn, then the scene itself; the first error of each
+  // is kept and the rest go on. The scene, or null when there was an error.
+  std::shared_ptr<Scene> buildCollecting(const XmlNodePtr& root, std::vector<LoadError>& errors) {
+    for (const XmlChild& child : root->children) {
+      try {
+        instantiate(child.node);
+      } catch (const LoadError& e) {
+        errors.push_back(e);
+      } catch (const AlreadyReported&) {
+      }
+    }
+    if (!errors.empty()) return nullptr;
+    try {
+      return std::dynamic_pointer_cast<Scene>(instantiate(root));
+    } catch (const LoadError& e) {
+      errors.push_back(e);
+    }
+    return nullptr;
+  }
+
+ private:
+  ObjectPtr create(const XmlNodePtr& node) {
     // Ctrl-C while a large scene loads: stop between objects instead of after the last one.
     if (interruptRequested()) throw Interrupted();
     if (inProgress_.count(node.get()))
@@ -36,7 +73,6 @@ class Builder {
     return obj;
   }
 
- private:
   static void reportUnread(const Properties& props, const XmlNode& node) {
     const std::string what = node.kind == ObjectKind::Scene ? std::string("the scene") : "\"" + node.type + "\"";
     for (const std::string& key : props.unreadKeys()) {
@@ -52,6 +88,7 @@ class Builder {
 
   std::map<const XmlNode*, ObjectPtr> built_;
   std::map<const XmlNode*, bool> inProgress_;
+  std::set<const XmlNode*> failed_;
 };
 
 void collectMissing(const XmlNode& node, std::map<std::pair<int, std::string>, bool>& seen, std::vector<LoadError>& out) {
@@ -83,6 +120,15 @@ std::shared_ptr<Scene> buildScene(const XmlNodePtr& root) {
   if (root->kind != ObjectKind::Scene) throw LoadError(root->location, "the root element must be <scene>");
   Builder builder;
   return std::dynamic_pointer_cast<Scene>(builder.instantiate(root));
+}
+
+std::shared_ptr<Scene> buildSceneReportingAll(const XmlNodePtr& root, std::vector<LoadError>& errors) {
+  if (root->kind != ObjectKind::Scene) {
+    errors.emplace_back(root->location, "the root element must be <scene>");
+    return nullptr;
+  }
+  Builder builder;
+  return builder.buildCollecting(root, errors);
 }
 
 ObjectPtr buildObject(const XmlNodePtr& node) {

@@ -13,6 +13,11 @@ namespace lp {
 // Builds the scene the tree describes, as it is: nothing is added, so a scene that names no
 // integrator has none (the command line gives such a scene its default before building).
 std::shared_ptr<Scene> buildScene(const XmlNodePtr& root);
+// The same, going on after an error (lightpath --check): each top-level object of the scene is
+// built in turn and the first error of each is added to `errors`; objects that only fail
+// because they use a failed one add nothing. Then the scene itself. Returns the scene, or null
+// when `errors` is not empty.
+std::shared_ptr<Scene> buildSceneReportingAll(const XmlNodePtr& root, std::vector<LoadError>& errors);
 // Creates a single object from a node (and its children); for tests and tools.
 ObjectPtr buildObject(const XmlNodePtr& node);
 

@@ -98,6 +98,24 @@ TEST_F(CommandLine, MalformedXml) {
   expectBadInputAt(lightpath("-q " + mismatched), locate(mismatched, 7, "</shape>", 2), "malformed XML: Start-end tags mismatch");
 }
 
+TEST_F(CommandLine, CheckReportsTheProblemOfEveryObject) {
+  // Three objects with an error each, and a fourth that uses a failed one: --check names the
+  // three at their places and counts them; a render stops at the first.
+  const std::string s = writeScene("three.xml",
+                                   "  <bsdf type=\"diffuse\" id=\"red\"><rgb name=\"reflectance\" value=\"-1, 0, 0\"/></bsdf>\n"
+                                   "  <shape type=\"obj\"><string name=\"filename\" value=\"nothere.obj\"/></shape>\n"
+                                   "  <shape type=\"rectangle\"><ref id=\"red\"/></shape>\n"
+                                   "  <emitter type=\"point\"><spectrum name=\"intensity\" value=\"-100\"/></emitter>");
+  const CliRun check = lightpath("--check -q " + s);
+  expectBadInputAt(check, locate(s, 7, "<rgb"), "\"reflectance\": must be finite and not negative");
+  expectBadInputAt(check, locate(s, 8, "<string"), "file not found");
+  expectBadInputAt(check, locate(s, 10, "<spectrum"), "\"intensity\" must be finite and not negative");
+  EXPECT_NE(check.output.find("3 problem(s) in " + s), std::string::npos) << check.output;
+  const CliRun render = lightpath("-q " + s);
+  expectBadInputAt(render, locate(s, 7, "<rgb"), "must be finite and not negative");
+  EXPECT_EQ(render.output.find("file not found"), std::string::npos) << render.output;
+}
+
 TEST_F(CommandLine, StrayTextIsReportedWhereItStands) {
   const std::string s = writeScene("text.xml", "  <shape type=\"sphere\"/> &amp; more");
   expectBadInputAt(lightpath("-q " + s), locate(s, 7, "&amp;"), "<scene> contains text \"& more\"");
