@@ -53,6 +53,7 @@ MeshShape::MeshShape(const Properties& props, TriangleMesh m, const std::string&
   const Transform toWorld = props.getTransform("toWorld", Transform());
   const bool faceNormals = props.getBool("faceNormals", false);
   flipNormals_ = props.getBool("flipNormals", false);
+  const std::vector<Point3> objectPositions = mesh_.positions;
   for (auto& p : mesh_.positions) p = toWorld.point(p);
   if (faceNormals) mesh_.normals.clear();
   for (auto& n : mesh_.normals) {
@@ -60,12 +61,18 @@ MeshShape::MeshShape(const Properties& props, TriangleMesh m, const std::string&
     const float len = glm::length(n);
     n = len > 0.f ? n / len : Normal3(0.f);
   }
+  // Areas from the edges mapped by toWorld's linear part, not from the world positions: a light
+  // far smaller than its distance from the origin has its world corners rounded to float by a
+  // part of its size, while its edge vectors keep float's relative precision (a 2e-5 square 4
+  // units from the origin lit its room 0.19% dark, z = -3.2, and 0.08% after this; the stress
+  // test SmallRectangleLight). Sampled points still lie on the stored triangles; what the area
+  // sets is the light's power, area times radiance.
   std::vector<float> areas(mesh_.triangleCount());
   for (size_t i = 0; i < areas.size(); ++i) {
-    const Point3& a = mesh_.positions[mesh_.indices[3 * i]];
-    const Point3& b = mesh_.positions[mesh_.indices[3 * i + 1]];
-    const Point3& c = mesh_.positions[mesh_.indices[3 * i + 2]];
-    areas[i] = 0.5f * glm::length(glm::cross(b - a, c - a));
+    const Point3& a = objectPositions[mesh_.indices[3 * i]];
+    const Point3& b = objectPositions[mesh_.indices[3 * i + 1]];
+    const Point3& c = objectPositions[mesh_.indices[3 * i + 2]];
+    areas[i] = 0.5f * glm::length(glm::cross(toWorld.vector(b - a), toWorld.vector(c - a)));
   }
   triangleAreas_.build(areas);
   area_ = float(triangleAreas_.total());

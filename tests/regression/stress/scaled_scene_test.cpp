@@ -152,7 +152,63 @@ TEST_P(SmallSphereLight, OfConstantPowerLightsTheRoomAlike) {
   }
 }
 
+// The same for a one-sided square light facing the floor, side 2 s from 1e-2 down to 1e-5 of the
+// room at constant power (radiance ~ 1/s^2), against s = 1e-3. Its samples are points on a
+// square of area 4 s^2 (pdf 1 / (4 s^2) in area, ~1e10 at the smallest), converted to solid
+// angle by d^2 / cos. The square faces the room: seen edge-on, a float-rounded corner tilts its
+// normal by ~0.005 rad at s = 1e-5, which moves a near-zero cosine by a large fraction.
+// Measured: path -0.08% at s = 1e-5 (z = -1.3); with the area taken from the float world corners
+// (before the area came from the edge vectors, shape.cpp) -0.19% (z = -3.2).
+std::string smallRectangleScene(double halfSide) {
+  const double radiance = 1e-6 / (halfSide * halfSide);
+  std::ostringstream s;
+  s.precision(17);
+  s << "<scene version=\"0.6.0\"><integrator type=\"path\"/>"
+    << "<sensor type=\"perspective\"><float name=\"fov\" value=\"60\"/><transform name=\"toWorld\">"
+    << "<lookat origin=\"0, 1, 3\" target=\"0, 0.5, 0\" up=\"0, 1, 0\"/></transform>"
+    << "<sampler type=\"independent\"><integer name=\"sampleCount\" value=\"4\"/></sampler>"
+    << "<film type=\"hdrfilm\"><integer name=\"width\" value=\"32\"/><integer name=\"height\" value=\"32\"/>"
+    << "<rfilter type=\"box\"/></film></sensor>"
+    << "<shape type=\"rectangle\"><transform name=\"toWorld\"><rotate x=\"1\" angle=\"-90\"/><scale value=\"2\"/>"
+    << "</transform></shape>"
+    << "<shape type=\"rectangle\"><transform name=\"toWorld\"><scale value=\"2\"/><translate z=\"-1\" y=\"1\"/>"
+    << "</transform></shape>"
+    << "<shape type=\"rectangle\"><transform name=\"toWorld\"><scale value=\"" << halfSide
+    << "\"/><rotate x=\"1\" angle=\"150\"/><translate y=\"2\" z=\"3.5\"/></transform>"
+    << "<emitter type=\"area\"><rgb name=\"radiance\" value=\"" << radiance << "\"/></emitter></shape>"
+    << "</scene>";
+  return s.str();
+}
+
+class SmallRectangleLight : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SmallRectangleLight, OfConstantPowerLightsTheRoomAlike) {
+  const std::string integrator = GetParam();
+  lptest::ScratchDir dir("small-rectangle-" + integrator);
+  const std::string middle = dir.file("middle.xml");
+  std::ofstream(middle) << smallRectangleScene(1e-3);
+  lptest::RenderRequest r;
+  r.integrator = integrator;
+  r.spp = 64;
+  r.scene = middle;
+  r.seed = 1;
+  const lp::Image reference = lptest::renderImage(r);
+  ASSERT_GT(differenceOf(reference, reference).reference, 0.0) << "the room must be lit";
+  for (double halfSide : {1e-2, 1e-4, 1e-5}) {
+    const std::string file = dir.file("square.xml");
+    std::ofstream(file) << smallRectangleScene(halfSide);
+    r.scene = file;
+    r.seed = 2;
+    const Difference d = differenceOf(lptest::renderImage(r), reference);
+    const double z = d.mean / d.standardError;
+    std::cout << integrator << " with a square light of half side " << halfSide << ": "
+              << 100.0 * d.mean / d.reference << "% against 1e-3, z = " << z << "\n";
+    EXPECT_LT(std::abs(z), 4.0) << integrator << " with a square light of half side " << halfSide;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Integrators, ScaledScene, ::testing::Values("path", "bdpt", "pcbpt"));
+INSTANTIATE_TEST_SUITE_P(Integrators, SmallRectangleLight, ::testing::Values("path", "bdpt", "pcbpt"));
 INSTANTIATE_TEST_SUITE_P(Integrators, SmallSphereLight, ::testing::Values("path", "bdpt", "pcbpt"));
 
 }  // namespace
