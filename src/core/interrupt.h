@@ -18,5 +18,10 @@ bool interruptRequested();
 // 128 + it, as shells report a process ended by that signal (130 for Ctrl-C, 143 for SIGTERM).
 int interruptSignal();
 void clearInterrupt();
+// For the long loops of loaders (a mesh file of millions of lines): throws Interrupted when an
+// interrupt has arrived, so that Ctrl-C is answered inside one large file too.
+inline void throwIfInterrupted() {
+  if (interruptRequested()) throw Interrupted();
+}
 
 }  // namespace lp

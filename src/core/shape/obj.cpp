@@ -1,5 +1,6 @@
 // The Wavefront OBJ shape (Mitsuba 0.6 `obj`). tinyobjloader parses the text; this file turns
 // every face of every object and group into one indexed triangle mesh.
+#include "core/interrupt.h"
 #include "core/log.h"
 #include "core/plugin/builtin.h"
 #include "core/shape/mesh_util.h"
@@ -41,7 +42,7 @@ void checkVertexLines(const Properties& props, const std::string& path, const st
   for (size_t start = 0; start < text.size();) {
     size_t end = text.find('\n', start);
     if (end == std::string::npos) end = text.size();
-    ++lineNumber;
+    if ((++lineNumber & 0xFFFF) == 0) throwIfInterrupted();
     const char* p = text.data() + start;
     const char* stop = text.data() + end;
     while (p < stop && (*p == ' ' || *p == '\t')) ++p;
@@ -103,12 +104,21 @@ TriangleMesh loadObj(const Properties& props) {
 
   const std::string text = readMeshFile(props, path);
   checkVertexLines(props, path, text);
-  // tinyobjloader reads from a stream: one over the text already in memory, not a copy of it.
+  // tinyobjloader reads from a stream: one over the text already in memory, not a copy of it,
+  // handed out 1 MiB at a time so that an interrupt is seen while it parses: the stream then
+  // ends early, and the partial mesh is dropped below.
   struct TextBuffer : std::streambuf {
-    explicit TextBuffer(const std::string& t) {
-      char* begin = const_cast<char*>(t.data());  // only read: the get area of an input stream
-      setg(begin, begin, begin + t.size());
+    explicit TextBuffer(const std::string& t) : next(t.data()), end(t.data() + t.size()) {}
+    int_type underflow() override {
+      if (interruptRequested()) interrupted = true;
+      if (interrupted || next == end) return traits_type::eof();
+      char* begin = const_cast<char*>(next);  // only read: the get area of an input stream
+      next += std::min<size_t>(size_t(end - next), size_t(1) << 20);
+      setg(begin, begin, const_cast<char*>(next));
+      return traits_type::to_int_type(*begin);
     }
+    const char *next, *end;
+    bool interrupted = false;
   } buffer(text);
   std::istream in(&buffer);
   tinyobj::attrib_t attrib;
@@ -118,6 +128,7 @@ TriangleMesh loadObj(const Properties& props) {
   // No material reader: .mtl files are not read. No triangulation: faces are fanned below.
   const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, nullptr,
                                    /*triangulate=*/false, /*default_vcols_fallback=*/false);
+  if (buffer.interrupted) throw Interrupted();
   if (in.bad()) failMeshFile(props, path, "reading the file failed");
   if (!ok) failMeshFile(props, path, "not a valid OBJ file: " + (error.empty() ? std::string("parse error") : error));
 

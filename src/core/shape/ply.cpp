@@ -1,6 +1,7 @@
 // The Stanford PLY shape (Mitsuba 0.6 `ply`), with its own small reader: ascii,
 // binary_little_endian and binary_big_endian bodies; any scalar type; unknown elements and
 // properties are skipped. Format reference: Greg Turk, "The PLY Polygon File Format" (1994).
+#include "core/interrupt.h"
 #include "core/plugin/builtin.h"
 #include "core/shape/mesh_util.h"
 #include "core/xml/paths.h"
@@ -241,6 +242,7 @@ TriangleMesh loadPly(const Properties& props) {
         if (indexList < 0) fail("the face element has no vertex_indices list");
       }
       for (uint64_t item = 0; item < element.count; ++item) {
+        if ((item & 0xFFFF) == 0) throwIfInterrupted();  // Ctrl-C inside a file of millions
         float values[8] = {0, 0, 0, 0, 0, 0, 0, 0};
         for (size_t i = 0; i < element.properties.size(); ++i) {
           const PlyProperty& property = element.properties[i];

@@ -9,6 +9,7 @@
 //   vertex count exceeds 2^32 - 1).
 // Several meshes are concatenated, each with its own header and zlib stream; the file ends with
 // the offset of every mesh (uint64 in version 4, uint32 in version 3) and a uint32 mesh count.
+#include "core/interrupt.h"
 #include "core/plugin/builtin.h"
 #include "core/shape/mesh_util.h"
 #include "core/xml/paths.h"
@@ -97,6 +98,7 @@ std::vector<float> readReals(Inflater& in, uint64_t count, int dim, bool doubleP
   const size_t size = doublePrecision ? 8 : 4;
   std::vector<unsigned char> chunk;
   for (uint64_t done = 0; done < total;) {
+    throwIfInterrupted();  // Ctrl-C inside a file of millions, between chunks of 65536 values
     const size_t n = size_t(std::min<uint64_t>(total - done, 1u << 16));
     chunk.resize(n * size);
     in.read(chunk.data(), chunk.size());

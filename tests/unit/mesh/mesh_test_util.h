@@ -2,6 +2,7 @@
 // registry, and a writer for Mitsuba's serialized format (zlib), independent of the loader.
 #pragma once
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/plugin/plugin.h"
 #include "core/properties.h"
 #include "core/shape/shape.h"

@@ -140,3 +140,29 @@ TEST(MeshCorruption, RandomBytesGiveALoadErrorOrAMesh) {
   EXPECT_EQ(errors + loaded, 600u);
   EXPECT_GT(errors, 100u);  // most corruptions are detected
 }
+
+// Ctrl-C while one large mesh file loads: each loader looks at the interrupt flag inside its
+// long loops (the OBJ text is handed to tinyobjloader 1 MiB at a time), so the load stops with
+// Interrupted instead of running to the end of the file. Here the flag is set before the load
+// starts, which each loader must see on its first look; with the flag clear the same file loads.
+TEST(MeshInterrupt, EveryLoaderStopsWhenInterrupted) {
+  ScratchDir dir;
+  const std::pair<std::string, std::string> files[] = {{"obj", roofObj()},
+                                                       {"ply", asciiPly()},
+                                                       {"ply", binaryPly()},
+                                                       {"serialized", serializedFile({serializedQuad(0.f)})}};
+  for (const auto& [type, bytes] : files) {
+    dir.write("mesh." + type, bytes);
+    const Properties props = shapeProps(type, dir.file("mesh." + type));
+    requestInterrupt();
+    bool interrupted = false;
+    try {
+      createShape(type, props);
+    } catch (const Interrupted&) {
+      interrupted = true;
+    }
+    clearInterrupt();
+    EXPECT_TRUE(interrupted) << type << ": loaded although an interrupt was pending";
+    EXPECT_GT(meshOf(createShape(type, props)).triangleCount(), 0u) << type;
+  }
+}
