@@ -8,6 +8,7 @@
 #include "core/image/image.h"
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -26,7 +27,12 @@ int main(int argc, char** argv) {
     const size_t total = 10 + header.size() + 1;
     header.append((64 - total % 64) % 64, ' ');
     header += '\n';
-    const std::string tmp = std::string(argv[2]) + ".part";
+    // Written to a temporary and renamed into place, except onto a device or FIFO (out.npy =
+    // /dev/null), which the rename would replace with a regular file.
+    std::error_code ec;
+    const auto status = std::filesystem::status(argv[2], ec);
+    const bool special = !ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status);
+    const std::string tmp = special ? std::string(argv[2]) : std::string(argv[2]) + ".part";
     {
       std::ofstream out(tmp, std::ios::binary);
       const unsigned char magic[8] = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0};
@@ -38,7 +44,7 @@ int main(int argc, char** argv) {
       out.write(reinterpret_cast<const char*>(img.pixels.data()), std::streamsize(img.pixels.size() * sizeof(float)));
       if (!out) throw std::runtime_error(std::string("cannot write ") + tmp);
     }
-    if (std::rename(tmp.c_str(), argv[2]) != 0) throw std::runtime_error(std::string("cannot write ") + argv[2]);
+    if (!special && std::rename(tmp.c_str(), argv[2]) != 0) throw std::runtime_error(std::string("cannot write ") + argv[2]);
     const std::string in = argv[1];
     if (in.size() > 4 && in.substr(in.size() - 4) == ".exr")
       for (const auto& [name, value] : lp::readEXRMetadata(in)) std::cout << name << '\t' << value << '\n';

@@ -36,7 +36,14 @@ std::vector<uint8_t> readFileBytes(const std::string& path) {
 }
 
 void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes) {
-  const std::string temporary = path + ".tmp-" + std::to_string(long(::getpid()));
+  // A device or FIFO that exists (-o /dev/null, a pipe to another program) is written into
+  // directly: renaming a finished file onto it would replace the device with a regular file
+  // (as root, /dev/null itself), and a stream has no half-written state to protect.
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  const bool special = !ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+                       !std::filesystem::is_directory(status);
+  const std::string temporary = special ? path : path + ".tmp-" + std::to_string(long(::getpid()));
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (!file) throw LoadError("cannot write image file '" + path + "': " + systemReason(errno));
   bool ok = bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
@@ -48,12 +55,12 @@ void writeFileAtomically(const std::string& path, const std::vector<uint8_t>& by
     ok = false;
     failure = errno;
   }
-  if (ok && std::rename(temporary.c_str(), path.c_str()) != 0) {
+  if (ok && !special && std::rename(temporary.c_str(), path.c_str()) != 0) {
     ok = false;
     failure = errno;
   }
   if (!ok) {
-    std::remove(temporary.c_str());
+    if (!special) std::remove(temporary.c_str());
     throw LoadError("cannot write image file '" + path + "': " + systemReason(failure));
   }
 }

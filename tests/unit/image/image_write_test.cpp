@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 #include <csignal>
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <filesystem>
+#include <thread>
 
 using imagetest::ScratchDir;
 
@@ -56,6 +59,28 @@ TEST(AtomicWrite, FailedWriteHalfWayLeavesTheOldFileIntact) {
   std::sort(entries.begin(), entries.end());
   EXPECT_EQ(entries, (std::vector<std::string>{"render.exr", "render.png"}));  // no .tmp-<pid> left
   EXPECT_EQ(lp::readImage(target).pixels, randomImage(8, 8, 1).pixels);
+}
+
+TEST(AtomicWrite, ADeviceOrFifoIsWrittenIntoNotReplaced) {
+  // Renaming the finished file onto an existing FIFO or device (-o /dev/null) would replace it
+  // with a regular file: a FIFO read by another process here, which must get the whole EXR and
+  // still be a FIFO afterwards.
+  ScratchDir dir;
+  const std::string fifo = dir.file("pipe.exr");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::vector<uint8_t> received;
+  std::thread reader([&] { received = imagetest::fileBytes(fifo); });
+  lp::writeEXR(fifo, imagetest::truthImage(8, 4));
+  if (!std::filesystem::is_fifo(fifo)) {
+    reader.detach();  // blocked for good in open(): nobody will write to the replaced FIFO
+    FAIL() << "the FIFO was replaced by a file";
+  }
+  reader.join();
+  ASSERT_GT(received.size(), 4u);
+  EXPECT_EQ(received[0], 0x76);  // the OpenEXR magic number 20000630 (0x762f3101, little endian)
+  EXPECT_EQ(received[1], 0x2f);
+  EXPECT_EQ(received[2], 0x31);
+  EXPECT_EQ(received[3], 0x01);
 }
 
 TEST(AtomicWrite, UnwritableFolderIsALoadErrorNamingThePath) {
