@@ -28,7 +28,10 @@ for stage in "${stages[@]}"; do
       CC=clang-14 CXX=clang++-14 cmake -S . -B build-sanitizer -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DLIGHTPATH_FUZZ=ON -DLIGHTPATH_FUZZ_SECONDS="${LIGHTPATH_FUZZ_SECONDS:-60}"
       cmake --build build-sanitizer -j2
-      ctest --test-dir build-sanitizer --output-on-failure -j2
+      # A sanitizer report ends a process with exit code 86, not the default 1, which the
+      # command-line tests would take for a refused input.
+      ASAN_OPTIONS=exitcode=86 UBSAN_OPTIONS=exitcode=86:print_stacktrace=1 \
+        ctest --test-dir build-sanitizer --output-on-failure -j2
       ;;
   esac
 done

@@ -8,6 +8,33 @@
 
 namespace lp {
 
+namespace {
+
+// A camera whose clipping range holds none of the scene renders only what lies at infinity,
+// without an error anywhere: said once, at the scene. Conservative: the whole bounding box of
+// the shapes nearer than nearClip (as a distance, which is at least the depth nearClip is
+// measured in), or all of it beyond farClip.
+void warnIfClippedAway(const Properties& props, const Sensor& sensor, const Point3& lo, const Point3& hi) {
+  if (!(lo.x <= hi.x)) return;  // no shapes
+  const Point3 cam = sensor.position();
+  float farthest = 0.f;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Point3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
+    farthest = std::max(farthest, glm::length(p - cam));
+  }
+  const float nearest = glm::length(glm::clamp(cam, lo, hi) - cam);
+  std::ostringstream message;
+  if (farthest < sensor.nearClip())
+    message << "every shape is nearer to the camera than its nearClip (" << sensor.nearClip() << "; the farthest is "
+            << farthest << " away): camera rays see none of them";
+  else if (nearest > sensor.farClip())
+    message << "every shape is farther from the camera than its farClip (" << sensor.farClip() << "; the nearest is "
+            << nearest << " away): camera rays see none of them";
+  if (!message.str().empty()) logWarning(props.location(), message.str());
+}
+
+}  // namespace
+
 Scene::Scene(const Properties& props) {
   for (auto& o : props.children(ObjectKind::Shape)) {
     auto shape = std::dynamic_pointer_cast<Shape>(o);
@@ -47,6 +74,7 @@ Scene::Scene(const Properties& props) {
     lo = glm::min(lo, a);
     hi = glm::max(hi, b);
   }
+  warnIfClippedAway(props, *sensor_, lo, hi);
   const Point3 cam = sensor_->position();
   lo = glm::min(lo, cam);
   hi = glm::max(hi, cam);

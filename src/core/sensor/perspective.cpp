@@ -13,9 +13,28 @@ namespace {
 // The pinhole camera; its parameters are documented once, in the registration below.
 class PerspectiveCamera final : public Sensor {
  public:
+  // toWorld must map the camera's frame to an orthonormal one, up to a uniform scale and a
+  // mirror (Mitsuba scenes flip x with <scale x="-1"/>): the importance function that light
+  // tracing splats with (Veach's thesis, sec. 8.1.1) assumes it, so a sheared or unevenly
+  // scaled frame would make light tracing disagree with the camera rays instead of failing.
+  void checkCameraFrame(const Properties& props) const {
+    const Vec3 axes[3] = {toWorld_.vector(Vec3(1, 0, 0)), toWorld_.vector(Vec3(0, 1, 0)), toWorld_.vector(Vec3(0, 0, 1))};
+    const double length0 = glm::length(axes[0]);
+    double worst = 0;
+    for (int i = 0; i < 3; ++i) {
+      worst = std::max(worst, std::abs(double(glm::length(axes[i])) / length0 - 1.0));
+      for (int j = i + 1; j < 3; ++j)
+        worst = std::max(worst, std::abs(double(glm::dot(axes[i], axes[j]))) / (glm::length(axes[i]) * glm::length(axes[j])));
+    }
+    if (!(worst < 1e-4))
+      props.fail("toWorld", "the camera's toWorld must be a rotation, a uniform scale, a mirror and a translation "
+                            "(its axes orthogonal and of one length; they are off by " + std::to_string(worst) + ")");
+  }
+
   explicit PerspectiveCamera(const Properties& props) {
     readFilmAndSampler(props);
     toWorld_ = props.getTransform("toWorld", Transform());
+    checkCameraFrame(props);
     nearClip_ = props.getFloat("nearClip", 1e-2f);
     farClip_ = props.getFloat("farClip", 1e4f);
     if (!(nearClip_ > 0.f) || !(farClip_ > nearClip_)) props.fail("nearClip", "need 0 < nearClip < farClip");
@@ -131,6 +150,10 @@ class PerspectiveCamera final : public Sensor {
  private:
   float tanX_ = 1.f, tanY_ = 1.f, imagePlaneArea_ = 4.f, fov_ = 90.f;
   float nearClip_ = 1e-2f, farClip_ = 1e4f;
+
+ public:
+  float nearClip() const override { return nearClip_; }
+  float farClip() const override { return farClip_; }
   Vec3 forward_{0, 0, 1};
   Point3 position_{0.f};
 };

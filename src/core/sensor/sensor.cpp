@@ -22,4 +22,6 @@ void Sensor::readFilmAndSampler(const Properties& props) {
   sampler_ = std::dynamic_pointer_cast<Sampler>(samplers[0]);
 }
 
+float Sensor::farClip() const { return Infinity; }
+
 }  // namespace lp

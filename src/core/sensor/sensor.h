@@ -39,6 +39,9 @@ class Sensor : public Object {
   // (per solid angle), for a raster position drawn uniformly over the film.
   virtual void pdfWe(const Ray& ray, float& pdfPos, float& pdfDir) const = 0;
   Point3 position() const { return toWorld_.point(Point3(0.f)); }
+  // The depth range camera rays cover (0 and infinity when unclipped).
+  virtual float nearClip() const { return 0.f; }
+  virtual float farClip() const;
   const Transform& toWorld() const { return toWorld_; }
 
  protected:

@@ -246,6 +246,50 @@ TEST_F(CommandLine, StrategiesSwitchWritesPerStrategyImages) {
 
 // A -D that no file of the scene refers to is almost always a typo: a warning at the scene, an
 // error under -w; a -D the scene uses is silent.
+TEST_F(CommandLine, WarnsOfAnUnlitOrClippedAwayScene) {
+  auto sceneWith = [&](const std::string& name, const std::string& sensorExtra, const std::string& shapes) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << "<scene version=\"0.6.0\"><sensor type=\"perspective\">" << sensorExtra
+                        << "<transform name=\"toWorld\"><lookat origin=\"0, 0, 5\" target=\"0, 0, 0\"/></transform>"
+                        << "</sensor>" << shapes << "</scene>\n";
+    return path;
+  };
+  const std::string lit = "<shape type=\"sphere\"><emitter type=\"area\"/></shape>";
+  const CliRun dark = lightpath("--check " + sceneWith("dark.xml", "", "<shape type=\"sphere\"/>"));
+  EXPECT_EQ(dark.exitCode, 0) << dark.output;
+  EXPECT_NE(dark.output.find("warning: the scene has no emitter"), std::string::npos) << dark.output;
+  const CliRun near = lightpath("--check " + sceneWith("near.xml", "<float name=\"nearClip\" value=\"100\"/><float name=\"farClip\" value=\"1000\"/>", lit));
+  EXPECT_EQ(near.exitCode, 0) << near.output;
+  EXPECT_NE(near.output.find("every shape is nearer to the camera than its nearClip (100"), std::string::npos) << near.output;
+  const CliRun far = lightpath("--check " + sceneWith("far.xml", "<float name=\"farClip\" value=\"2\"/>", lit));
+  EXPECT_NE(far.output.find("every shape is farther from the camera than its farClip (2"), std::string::npos) << far.output;
+  const CliRun fine = lightpath("--check " + sceneWith("fine.xml", "", lit));
+  EXPECT_EQ(fine.exitCode, 0) << fine.output;
+  EXPECT_EQ(fine.output.find("warning"), std::string::npos) << fine.output;
+}
+
+TEST_F(CommandLine, ACameraMayBeMirroredOrScaledButNotSheared) {
+  // Mitsuba's scenes flip the image with <scale x="-1"/>; a uniform scale leaves directions
+  // alone. A shear or an uneven scale would make light tracing's importance disagree with the
+  // camera rays, so it is an error at the transform.
+  auto camera = [&](const std::string& name, const std::string& transform) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << "<scene version=\"0.6.0\"><sensor type=\"perspective\">\n"
+                        << "<transform name=\"toWorld\">" << transform << "<lookat origin=\"0, 0, 5\" target=\"0, 0, 0\"/></transform>\n"
+                        << "</sensor><shape type=\"sphere\"><emitter type=\"area\"/></shape></scene>\n";
+    return path;
+  };
+  for (const char* ok : {"<scale x=\"-1\"/>", "<scale value=\"3\"/>", ""}) {
+    const CliRun r = lightpath("--check -q " + camera("ok.xml", ok));
+    EXPECT_EQ(r.exitCode, 0) << ok << ": " << r.output;
+  }
+  for (const char* bad : {"<scale x=\"2\"/>", "<matrix value=\"1 0.5 0 0  0 1 0 0  0 0 1 0  0 0 0 1\"/>"}) {
+    const std::string path = camera("bad.xml", bad);
+    expectBadInputAt(lightpath("--check -q " + path), locate(path, 2, "<transform"),
+                     "the camera's toWorld must be a rotation, a uniform scale, a mirror and a translation");
+  }
+}
+
 TEST_F(CommandLine, ADefineTheSceneNeverUsesIsAWarning) {
   const std::string s = writeLitScene("lit.xml");
   const std::string out = (dir_ / "d.exr").string();

@@ -193,6 +193,17 @@ std::vector<Hostile> catalogue() {
   c.push_back({"OutputExrIsAFolderWithExtension", "", "", "", "", "-o {dir}/out.exr/", 1, 0, "does not exist"});
   // 7. Options that would run forever.
   c.push_back({"TimeLimitInf", "", "", "", "", "--time-limit inf", 2, 0, "positive, finite number of seconds"});
+  c.push_back({"NegativeSeedOnTheCommandLine", "", "", "", "", "--seed -3", 2, 0, "--seed needs a non-negative integer"});
+  c.push_back({"SppBeyond32BitsOnTheCommandLine", "", "", "", "", "--spp 4294967297", 2, 0, "--spp needs a positive number"});
+  c.push_back({"CameraSheared", "", "", "<transform name=\"toWorld\"><matrix value=\"1 0.5 0 0  0 1 0 0  0 0 1 5  0 0 0 1\"/></transform>", "", "", 1, 6,
+               "the camera's toWorld must be a rotation"});
+  c.push_back({"PlyCoordinateNaN", "", "", "", "<shape type=\"ply\"><string name=\"filename\" value=\"nan.ply\"/></shape>", "", 1, 9,
+               "vertex 1 has a coordinate that is not a finite number",
+               [](const fs::path& d) {
+                 std::ofstream(d / "nan.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                                 "end_header\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n";
+               }});
   c.push_back({"WriteIntervalInf", "", "", "", "", "-r inf", 2, 0, "positive number of seconds"});
   return c;
 }
