@@ -25,7 +25,9 @@ for stage in "${stages[@]}"; do
       ctest --test-dir build --output-on-failure -j2
       ;;
     sanitizer)
+      # -g1: line tables, enough for the reports' stack traces, and less to compile and link than -g.
       CC=clang-14 CXX=clang++-14 cmake -S . -B build-sanitizer -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
         -DLIGHTPATH_FUZZ=ON -DLIGHTPATH_FUZZ_SECONDS="${LIGHTPATH_FUZZ_SECONDS:-60}"
       cmake --build build-sanitizer -j2
       # A sanitizer report ends a process with exit code 86, not the default 1, which the
