@@ -25,4 +25,30 @@ inline MeanAndError pixelMeanAndError(const lp::Image& img, int channel) {
   return {mean, std::sqrt(variance / double(n))};
 }
 
+// Two renders of scenes that should look alike, compared value by value: the mean of the
+// differences a - b over every pixel and channel, its standard error from their spread (the
+// image's structure cancels in the differences, so a small bias stands far out of the noise),
+// and the mean of b.
+struct PairedDifference {
+  double mean = 0, standardError = 0, reference = 0;
+  double z() const { return standardError > 0 ? mean / standardError : (mean == 0 ? 0 : INFINITY); }
+  double relative() const { return mean / reference; }
+};
+
+inline PairedDifference pairedDifference(const lp::Image& a, const lp::Image& b) {
+  const size_t n = a.pixels.size();
+  double sum = 0, sum2 = 0, ref = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double d = double(a.pixels[i]) - double(b.pixels[i]);
+    sum += d;
+    sum2 += d * d;
+    ref += b.pixels[i];
+  }
+  PairedDifference out;
+  out.mean = sum / double(n);
+  out.standardError = std::sqrt(std::max(0.0, sum2 / double(n) - out.mean * out.mean) / double(n - 1));
+  out.reference = ref / double(n);
+  return out;
+}
+
 }  // namespace lptest

@@ -15,6 +15,7 @@
 // - the limits: roughness 1e-4 against the smooth BSDF of the same IOR, IOR 1.0001 against
 //   the scene without the sphere, slivers and degenerate triangles against the two-triangle floor.
 #include "common/integrators.h"
+#include "common/pixel_stats.h"
 #include "common/render.h"
 #include "common/scratch.h"
 #include <cmath>
@@ -23,21 +24,6 @@
 #include <sstream>
 
 namespace {
-
-double zOfDifference(const lp::Image& a, const lp::Image& b, double* relative = nullptr) {
-  const size_t n = a.pixels.size();
-  double sum = 0, sum2 = 0, ref = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const double d = double(a.pixels[i]) - double(b.pixels[i]);
-    sum += d;
-    sum2 += d * d;
-    ref += b.pixels[i];
-  }
-  const double mean = sum / double(n);
-  const double se = std::sqrt(std::max(0.0, sum2 / double(n) - mean * mean) / double(n - 1));
-  if (relative) *relative = mean / (ref / double(n));
-  return se > 0 ? mean / se : (mean == 0 ? 0 : INFINITY);
-}
 
 struct SceneSpec {
   std::string sphereBsdf;  // empty: no sphere
@@ -82,10 +68,9 @@ lp::Image renderSpec(lptest::ScratchDir& dir, const SceneSpec& spec, const std::
 }
 
 void expectSame(const lp::Image& a, const lp::Image& b, const std::string& what) {
-  double relative = 0;
-  const double z = zOfDifference(a, b, &relative);
-  std::cout << what << ": " << 100.0 * relative << "%, z = " << z << "\n";
-  EXPECT_LT(std::abs(z), 4.0) << what << ": the image mean moved by " << 100.0 * relative << "%";
+  const lptest::PairedDifference d = lptest::pairedDifference(a, b);
+  std::cout << what << ": " << 100.0 * d.relative() << "%, z = " << d.z() << "\n";
+  EXPECT_LT(std::abs(d.z()), 4.0) << what << ": the image mean moved by " << 100.0 * d.relative() << "%";
 }
 
 std::string rough(const std::string& type, float alpha, const std::string& extra = "") {

@@ -10,34 +10,16 @@
 // renders radii 1e-4 and 1e-5 black, radius 1e-2 46% dark).
 #include "common/integrators.h"
 #include "common/paths.h"
+#include "common/pixel_stats.h"
 #include "common/render.h"
 #include "common/scratch.h"
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <gtest/gtest.h>
 #include <sstream>
 
 namespace {
-
-struct Difference {
-  double mean = 0, standardError = 0, reference = 0;  // of (a - b) per pixel value; mean of b
-};
-
-Difference differenceOf(const lp::Image& a, const lp::Image& b) {
-  const size_t n = a.pixels.size();
-  double sum = 0, sum2 = 0, ref = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const double d = double(a.pixels[i]) - double(b.pixels[i]);
-    sum += d;
-    sum2 += d * d;
-    ref += b.pixels[i];
-  }
-  Difference out;
-  out.mean = sum / double(n);
-  out.standardError = std::sqrt(std::max(0.0, sum2 / double(n) - out.mean * out.mean) / double(n - 1));
-  out.reference = ref / double(n);
-  return out;
-}
 
 std::string readText(const std::string& path) {
   std::ifstream f(path);
@@ -87,12 +69,38 @@ TEST_P(ScaledScene, TheCornellBoxLooksTheSameAtEveryScale) {
     const std::string file = dir.file("scaled.xml");
     std::ofstream(file) << scaledCornellBox(scale);
     const lp::Image img = render(file, integrator, 2, 64);
-    const Difference d = differenceOf(img, reference);
-    const double z = d.mean / d.standardError;
+    const lptest::PairedDifference d = lptest::pairedDifference(img, reference);
     std::cout << integrator << " at scale " << scale << ": mean " << d.reference + d.mean << " against "
-              << d.reference << " (" << 100.0 * d.mean / d.reference << "%), z = " << z << "\n";
-    EXPECT_LT(std::abs(z), 4.0) << integrator << " at scale " << scale << ": the image mean moved by "
-                                << 100.0 * d.mean / d.reference << "%";
+              << d.reference << " (" << 100.0 * d.relative() << "%), z = " << d.z() << "\n";
+    EXPECT_LT(std::abs(d.z()), 4.0) << integrator << " at scale " << scale << ": the image mean moved by "
+                                    << 100.0 * d.relative() << "%";
+  }
+}
+
+// Renders the scene at each size against the middle size, with the same integrator: the image
+// mean must not move (a light of constant power lights the room alike however small it is).
+void expectSameLightingAtEverySize(const std::string& integrator, const std::string& what,
+                                   const std::function<std::string(double)>& sceneOfSize, double middle,
+                                   std::initializer_list<double> sizes) {
+  lptest::ScratchDir dir("small-" + what + "-" + integrator);
+  const std::string middleFile = dir.file("middle.xml");
+  std::ofstream(middleFile) << sceneOfSize(middle);
+  lptest::RenderRequest r;
+  r.integrator = integrator;
+  r.spp = 64;
+  r.scene = middleFile;
+  r.seed = 1;
+  const lp::Image reference = lptest::renderImage(r);
+  ASSERT_GT(lptest::pairedDifference(reference, reference).reference, 0.0) << "the room must be lit";
+  for (double size : sizes) {
+    const std::string file = dir.file("sized.xml");
+    std::ofstream(file) << sceneOfSize(size);
+    r.scene = file;
+    r.seed = 2;
+    const lptest::PairedDifference d = lptest::pairedDifference(lptest::renderImage(r), reference);
+    std::cout << integrator << " with a " << what << " light of size " << size << ": " << 100.0 * d.relative()
+              << "% against size " << middle << ", z = " << d.z() << "\n";
+    EXPECT_LT(std::abs(d.z()), 4.0) << integrator << " with a " << what << " light of size " << size;
   }
 }
 
@@ -126,30 +134,10 @@ std::string smallSphereScene(double radius) {
 // weights, which depend on the point's cosine, did not (stat/shape has the sampling test).
 class SmallSphereLight : public ::testing::TestWithParam<std::string> {};
 
+// Radius 1e-2 is under a hundredth of the light's distance: its finite size changes the
+// irradiance by about (r/d)^2 = 1e-5, far below the noise.
 TEST_P(SmallSphereLight, OfConstantPowerLightsTheRoomAlike) {
-  const std::string integrator = GetParam();
-  lptest::ScratchDir dir("small-sphere-" + integrator);
-  const std::string middle = dir.file("middle.xml");
-  std::ofstream(middle) << smallSphereScene(1e-3);
-  lptest::RenderRequest r;
-  r.integrator = integrator;
-  r.spp = 64;
-  r.scene = middle;
-  r.seed = 1;
-  const lp::Image reference = lptest::renderImage(r);
-  for (double radius : {1e-2, 1e-4, 1e-5}) {
-    const std::string file = dir.file("sphere.xml");
-    std::ofstream(file) << smallSphereScene(radius);
-    r.scene = file;
-    r.seed = 2;
-    const Difference d = differenceOf(lptest::renderImage(r), reference);
-    const double z = d.mean / d.standardError;
-    std::cout << integrator << " with a sphere light of radius " << radius << ": "
-              << 100.0 * d.mean / d.reference << "% against radius 1e-3, z = " << z << "\n";
-    // Radius 1e-2 is under a hundredth of the light's distance: its finite size changes the
-    // irradiance by about (r/d)^2 = 1e-5, far below the noise.
-    EXPECT_LT(std::abs(z), 4.0) << integrator << " with a sphere light of radius " << radius;
-  }
+  expectSameLightingAtEverySize(GetParam(), "sphere", smallSphereScene, 1e-3, {1e-2, 1e-4, 1e-5});
 }
 
 // The same for a one-sided square light facing the floor, side 2 s from 1e-2 down to 1e-5 of the
@@ -183,28 +171,7 @@ std::string smallRectangleScene(double halfSide) {
 class SmallRectangleLight : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SmallRectangleLight, OfConstantPowerLightsTheRoomAlike) {
-  const std::string integrator = GetParam();
-  lptest::ScratchDir dir("small-rectangle-" + integrator);
-  const std::string middle = dir.file("middle.xml");
-  std::ofstream(middle) << smallRectangleScene(1e-3);
-  lptest::RenderRequest r;
-  r.integrator = integrator;
-  r.spp = 64;
-  r.scene = middle;
-  r.seed = 1;
-  const lp::Image reference = lptest::renderImage(r);
-  ASSERT_GT(differenceOf(reference, reference).reference, 0.0) << "the room must be lit";
-  for (double halfSide : {1e-2, 1e-4, 1e-5}) {
-    const std::string file = dir.file("square.xml");
-    std::ofstream(file) << smallRectangleScene(halfSide);
-    r.scene = file;
-    r.seed = 2;
-    const Difference d = differenceOf(lptest::renderImage(r), reference);
-    const double z = d.mean / d.standardError;
-    std::cout << integrator << " with a square light of half side " << halfSide << ": "
-              << 100.0 * d.mean / d.reference << "% against 1e-3, z = " << z << "\n";
-    EXPECT_LT(std::abs(z), 4.0) << integrator << " with a square light of half side " << halfSide;
-  }
+  expectSameLightingAtEverySize(GetParam(), "square", smallRectangleScene, 1e-3, {1e-2, 1e-4, 1e-5});
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, ScaledScene, ::testing::Values("path", "bdpt", "pcbpt"));
