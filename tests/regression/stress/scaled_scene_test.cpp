@@ -104,14 +104,10 @@ void expectSameLightingAtEverySize(const std::string& integrator, const std::str
   }
 }
 
-// A small sphere light of constant power over a diffuse floor and wall: its radius from 1e-2
-// down to 1e-5 of the room (radiance grows as 1/r^2), against radius 1e-3. The light hangs
-// behind the camera: seen directly, it would add a term of constant mean but with a variance
-// that grows as 1/r^2 for the path tracer (camera rays hit it with probability ~r^2).
-std::string smallSphereScene(double radius) {
-  const double radiance = 1.0 / (radius * radius) * 1e-4;  // power ~ radiance * r^2: constant
+// The room of the small-light tests: a diffuse floor and wall seen by a 32 x 32 camera, with
+// `light` (a shape with an area emitter) added.
+std::string roomWithLight(const std::string& light) {
   std::ostringstream s;
-  s.precision(17);
   s << "<scene version=\"0.6.0\"><integrator type=\"path\"/>"
     << "<sensor type=\"perspective\"><float name=\"fov\" value=\"60\"/><transform name=\"toWorld\">"
     << "<lookat origin=\"0, 1, 3\" target=\"0, 0.5, 0\" up=\"0, 1, 0\"/></transform>"
@@ -122,10 +118,21 @@ std::string smallSphereScene(double radius) {
     << "</transform></shape>"
     << "<shape type=\"rectangle\"><transform name=\"toWorld\"><scale value=\"2\"/><translate z=\"-1\" y=\"1\"/>"
     << "</transform></shape>"
-    << "<shape type=\"sphere\"><point name=\"center\" x=\"0\" y=\"2\" z=\"3.5\"/><float name=\"radius\" value=\""
-    << radius << "\"/><emitter type=\"area\"><rgb name=\"radiance\" value=\"" << radiance << "\"/></emitter></shape>"
-    << "</scene>";
+    << light << "</scene>";
   return s.str();
+}
+
+// A small sphere light of constant power over a diffuse floor and wall: its radius from 1e-2
+// down to 1e-5 of the room (radiance grows as 1/r^2), against radius 1e-3. The light hangs
+// behind the camera: seen directly, it would add a term of constant mean but with a variance
+// that grows as 1/r^2 for the path tracer (camera rays hit it with probability ~r^2).
+std::string smallSphereScene(double radius) {
+  const double radiance = 1.0 / (radius * radius) * 1e-4;  // power ~ radiance * r^2: constant
+  std::ostringstream s;
+  s.precision(17);
+  s << "<shape type=\"sphere\"><point name=\"center\" x=\"0\" y=\"2\" z=\"3.5\"/><float name=\"radius\" value=\""
+    << radius << "\"/><emitter type=\"area\"><rgb name=\"radiance\" value=\"" << radiance << "\"/></emitter></shape>";
+  return roomWithLight(s.str());
 }
 
 // Every integrator. bdpt and pcbpt were 2% (radius 1e-3) to 5% (1e-4) too bright here while
@@ -151,21 +158,10 @@ std::string smallRectangleScene(double halfSide) {
   const double radiance = 1e-6 / (halfSide * halfSide);
   std::ostringstream s;
   s.precision(17);
-  s << "<scene version=\"0.6.0\"><integrator type=\"path\"/>"
-    << "<sensor type=\"perspective\"><float name=\"fov\" value=\"60\"/><transform name=\"toWorld\">"
-    << "<lookat origin=\"0, 1, 3\" target=\"0, 0.5, 0\" up=\"0, 1, 0\"/></transform>"
-    << "<sampler type=\"independent\"><integer name=\"sampleCount\" value=\"4\"/></sampler>"
-    << "<film type=\"hdrfilm\"><integer name=\"width\" value=\"32\"/><integer name=\"height\" value=\"32\"/>"
-    << "<rfilter type=\"box\"/></film></sensor>"
-    << "<shape type=\"rectangle\"><transform name=\"toWorld\"><rotate x=\"1\" angle=\"-90\"/><scale value=\"2\"/>"
-    << "</transform></shape>"
-    << "<shape type=\"rectangle\"><transform name=\"toWorld\"><scale value=\"2\"/><translate z=\"-1\" y=\"1\"/>"
-    << "</transform></shape>"
-    << "<shape type=\"rectangle\"><transform name=\"toWorld\"><scale value=\"" << halfSide
+  s << "<shape type=\"rectangle\"><transform name=\"toWorld\"><scale value=\"" << halfSide
     << "\"/><rotate x=\"1\" angle=\"150\"/><translate y=\"2\" z=\"3.5\"/></transform>"
-    << "<emitter type=\"area\"><rgb name=\"radiance\" value=\"" << radiance << "\"/></emitter></shape>"
-    << "</scene>";
-  return s.str();
+    << "<emitter type=\"area\"><rgb name=\"radiance\" value=\"" << radiance << "\"/></emitter></shape>";
+  return roomWithLight(s.str());
 }
 
 class SmallRectangleLight : public ::testing::TestWithParam<std::string> {};
