@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <unistd.h>
@@ -17,8 +18,9 @@ inline const std::string& scratchFolder() {
   static const std::string folder = [] {
     const char* tmp = std::getenv("TMPDIR");
     std::string path = std::string(tmp && *tmp ? tmp : "/tmp") + "/lightpath-fuzz-" + std::to_string(getpid());
-    std::string command = "mkdir -p '" + path + "'";
-    if (std::system(command.c_str()) != 0) std::abort();
+    std::error_code ec;
+    std::filesystem::create_directories(path, ec);
+    if (ec) std::abort();
     return path;
   }();
   return folder;

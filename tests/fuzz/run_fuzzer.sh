@@ -43,5 +43,6 @@ dict=()
 [ -f "$source_dir/tests/fuzz/$target.dict" ] && dict=(-dict="$source_dir/tests/fuzz/$target.dict")
 # 64 KiB inputs, 2 GiB of memory, 20 s per input: beyond any of these is a finding.
 cd "$work"
+export TMPDIR=$work  # the targets' scratch folder for their inputs (fuzz_input_file.h)
 exec "$fuzzer" "${dict[@]}" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 -timeout=20 \
   -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus"
