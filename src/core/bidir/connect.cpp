@@ -30,11 +30,28 @@ void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVert
     const PathVertex* Lp = s >= 2 ? &y[s - 2] : nullptr;
     const PathVertex& C = z[t - 1];
     const PathVertex* Cp = t >= 2 ? &z[t - 2] : nullptr;
-    x[s].pdfLight = pdfNext(scene, Lp, L, C, TransportMode::Importance);
-    x[s - 1].pdfSensor = pdfNext(scene, Cp, C, L, TransportMode::Radiance);
+    // Surface ends with a neighbour: the four densities come from two local directions across
+    // the connection and the walks' own wi (towards the neighbour), without recomputing them.
+    const Vec3 d = C.p() - L.p();
+    const double dist2 = double(glm::dot(d, d));
+    if (Lp && Cp && L.kind == VertexKind::Surface && C.kind == VertexKind::Surface && L.bsdf && C.bsdf &&
+        dist2 > 0.0) {
+      const Vec3 dir = d / float(std::sqrt(dist2));
+      const Vec3 woL = L.si.toLocal(dir), woC = C.si.toLocal(-dir);
+      const double invDist2 = 1.0 / dist2;
+      x[s].pdfLight = double(L.bsdf->pdf(L.si, L.si.wi, woL, TransportMode::Importance)) *
+                      std::abs(double(glm::dot(C.ng(), dir))) * invDist2;
+      x[s - 1].pdfSensor = double(C.bsdf->pdf(C.si, C.si.wi, woC, TransportMode::Radiance)) *
+                           std::abs(double(glm::dot(L.ng(), dir))) * invDist2;
+      x[s + 1].pdfLight = solidAngleToArea(C.bsdf->pdf(C.si, woC, C.si.wi, TransportMode::Importance), C, *Cp);
+      x[s - 2].pdfSensor = solidAngleToArea(L.bsdf->pdf(L.si, woL, L.si.wi, TransportMode::Radiance), L, *Lp);
+    } else {
+      x[s].pdfLight = pdfNext(scene, Lp, L, C, TransportMode::Importance);
+      x[s - 1].pdfSensor = pdfNext(scene, Cp, C, L, TransportMode::Radiance);
+      if (Cp) x[s + 1].pdfLight = pdfNext(scene, &L, C, *Cp, TransportMode::Importance);
+      if (Lp) x[s - 2].pdfSensor = pdfNext(scene, &C, L, *Lp, TransportMode::Radiance);
+    }
     x[s - 1].delta = x[s].delta = false;
-    if (Cp) x[s + 1].pdfLight = pdfNext(scene, &L, C, *Cp, TransportMode::Importance);
-    if (Lp) x[s - 2].pdfSensor = pdfNext(scene, &C, L, *Lp, TransportMode::Radiance);
     if (s == 1 && L.emitter) x[0].pdfLight = pdfEmitterOrigin(scene, *L.emitter, L, C);
   }
   // Ends that the other walk can never hit: delta emitters and pinhole sensors.
