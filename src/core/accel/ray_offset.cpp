@@ -46,16 +46,29 @@ Ray spawnRay(const SurfaceInteraction& si, const Vec3& d) {
   return Ray{offsetRayOrigin(si.p, si.ng, d), d, 0.f, Infinity};
 }
 
-Ray spawnRayBetween(const Point3& p0, const Normal3& n0, const Point3& p1, const Normal3& n1) {
-  const Vec3 d01 = p1 - p0;
-  const Point3 o = offsetRayOrigin(p0, n0, d01);
-  const Point3 target = offsetRayOrigin(p1, n1, -d01);
+namespace {
+// The ray from the offset origin o to the offset target, stopped a hair before it.
+Ray rayBetweenOffsets(const Point3& o, const Point3& target) {
   Vec3 d = target - o;
   const float dist = glm::length(d);
   if (!(dist > 0.f)) return Ray{o, Vec3(0, 0, 1), 0.f, 0.f};
   d /= dist;
   // Stop a hair before the (already offset) target.
   return Ray{o, d, 0.f, dist * (1.f - 1e-5f)};
+}
+}  // namespace
+
+Ray spawnRayBetween(const Point3& p0, const Normal3& n0, const Point3& p1, const Normal3& n1) {
+  const Vec3 d01 = p1 - p0;
+  return rayBetweenOffsets(offsetRayOrigin(p0, n0, d01), offsetRayOrigin(p1, n1, -d01));
+}
+
+OffsetPoint::OffsetPoint(const Point3& p, const Normal3& ng)
+    : p(p), front(offsetRayOrigin(p, ng, ng)), back(offsetRayOrigin(p, ng, -ng)), ng(ng) {}
+
+Ray spawnRayBetween(const OffsetPoint& from, const OffsetPoint& to) {
+  const Vec3 d01 = to.p - from.p;
+  return rayBetweenOffsets(from.toward(d01), to.toward(-d01));
 }
 
 }  // namespace lp

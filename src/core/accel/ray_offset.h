@@ -24,6 +24,17 @@ Ray spawnRay(const SurfaceInteraction& si, const Vec3& d);
 // A shadow/connection ray from p0 (normal n0, may be zero for points in space) to p1 (normal n1,
 // may be zero): both ends are offset, d is unit and tMax stops just before the far end.
 Ray spawnRayBetween(const Point3& p0, const Normal3& n0, const Point3& p1, const Normal3& n1);
+// A point from which (or to which) many rays are spawned, with its origin offset to both sides
+// computed once: offsetRayOrigin depends on the direction only through the side it leaves
+// towards, so spawnRayBetween of two such points gives the very ray of the function above.
+struct OffsetPoint {
+  Point3 p{0.f}, front{0.f}, back{0.f};  // front: the side ng points to
+  Normal3 ng{0.f};
+  OffsetPoint() = default;
+  OffsetPoint(const Point3& p, const Normal3& ng);
+  const Point3& toward(const Vec3& d) const { return glm::dot(ng, d) < 0.f ? back : front; }
+};
+Ray spawnRayBetween(const OffsetPoint& from, const OffsetPoint& to);
 inline Ray spawnRayTo(const SurfaceInteraction& si, const Point3& p1, const Normal3& n1) {
   return spawnRayBetween(si.p, si.ng, p1, n1);
 }

@@ -28,10 +28,12 @@ float unoccludedWeight(const bidir::PathVertex& L, const bidir::PathVertex& R, b
   const float dist2 = glm::dot(d, d);
   if (!(dist2 > 0.f)) return 0.f;
   const Vec3 dir = d / std::sqrt(dist2);
-  const Vec3 woL = L.si.toLocal(dir), woR = R.si.toLocal(-dir);
+  const Vec3 woL = L.si.toLocal(dir);
+  // Without the record's BSDF only the cosine at the record is needed, not its local direction.
+  const float cosR = std::abs(glm::dot(R.si.shading.n, dir));
   Spectrum v = L.beta * L.bsdf->eval(L.si, L.si.wi, woL, TransportMode::Importance) *
-               (std::abs(Frame::cosTheta(woL)) * std::abs(Frame::cosTheta(woR)) / dist2);
-  if (recordBsdf) v *= R.bsdf->eval(R.si, R.si.wi, woR, TransportMode::Radiance);
+               (std::abs(Frame::cosTheta(woL)) * cosR / dist2);
+  if (recordBsdf) v *= R.bsdf->eval(R.si, R.si.wi, R.si.toLocal(-dir), TransportMode::Radiance);
   const float w = luminance(v);
   return w > 0.f && std::isfinite(w) ? w : 0.f;
 }
@@ -47,18 +49,19 @@ struct RowScratch {
 // Fills w[j] for every pool vertex j: the unoccluded weight, zeroed where the connection is
 // blocked. Returns the number of shadow rays traced. With `stream`, the record's rays (which all
 // end at the record) go to Embree as one stream query; otherwise one query each.
-uint64_t recordRow(const Scene& scene, const EmitterPool& pool, const bidir::PathVertex& R, bool recordBsdf,
-                   bool stream, RowScratch& sc) {
+uint64_t recordRow(const Scene& scene, const EmitterPool& pool, const std::vector<OffsetPoint>& poolOffsets,
+                   const bidir::PathVertex& R, bool recordBsdf, bool stream, RowScratch& sc) {
   const size_t P = pool.size();
   sc.weights.resize(P);
   sc.rays.clear();
   sc.rayOwner.clear();
+  const OffsetPoint target(R.p(), R.ng());
   for (size_t j = 0; j < P; ++j) {
     const bidir::PathVertex& L = pool.end(j);
     const float w = unoccludedWeight(L, R, recordBsdf);
     sc.weights[j] = w;
     if (w > 0.f) {
-      sc.rays.push_back(spawnRayBetween(L.p(), L.ng(), R.p(), R.ng()));
+      sc.rays.push_back(spawnRayBetween(poolOffsets[j], target));
       sc.rayOwner.push_back(uint32_t(j));
     }
   }
@@ -133,10 +136,13 @@ void ImportanceCache::build(const Scene& scene, const Sampler& prototype, uint32
   cdfs_.reset(P > 0 ? R : 0, P);
   tbb::enumerable_thread_specific<RowScratch> scratch;
   tbb::enumerable_thread_specific<uint64_t> rays(0);
+  std::vector<OffsetPoint> poolOffsets(P);  // every row's rays start at the same P points
+  for (size_t j = 0; j < P; ++j) poolOffsets[j] = OffsetPoint(pool_.end(j).p(), pool_.end(j).ng());
   if (P > 0)
     tbb::parallel_for(size_t(0), R, [&](size_t r) {
       RowScratch& sc = scratch.local();
-      rays.local() += recordRow(scene, pool_, recordVertices[r], s.recordBsdf, s.streamShadowRays, sc);
+      rays.local() +=
+          recordRow(scene, pool_, poolOffsets, recordVertices[r], s.recordBsdf, s.streamShadowRays, sc);
       cdfs_.setRow(r, sc.weights.data());
     });
   cdfs_.seal();
