@@ -62,47 +62,48 @@ void ConnectionMixture::prefetchBlock(const Bracket& br) const {
   for (int i = 0; i < k_; ++i) __builtin_prefetch(table_->block(rows_[i], br.lo / CdfTable::BlockSize).steps);
 }
 
-void ConnectionMixture::blockValues(size_t b, BlockValues& out) const {
-  // F_i at every index of the block: the start plus a running sum of the rises (the same
-  // integers CdfTable::valueAt gives), so the bisection below reads them instead of scanning a
-  // row's steps again at each of its probes.
+void ConnectionMixture::blockValues(const Bracket& br, BlockValues& out) const {
+  // Q at every index of the block: what each index adds (the uniform share and every record's
+  // rise there, weighted) summed in index order from the block's start, which is Q as the
+  // block search saw it. The block's end is also taken from there, and Q is kept below it, so
+  // the intervals [Q(j), Q(j + 1)) of all indices tile [0, 1) with no gap or overlap, and the q
+  // that searchBlock reports is exactly the probability of what it draws. Up to rounding this
+  // is Q of cdf(): the same distribution, summed in another order.
   constexpr size_t B = CdfTable::BlockSize;
+  const size_t b = br.lo / B, n = br.hi - br.lo;
+  double add[B];
+  for (size_t w = 0; w < n; ++w) add[w] = uniformPerIndex_;
   for (int i = 0; i < k_; ++i) {
     const CdfTable::Block blk = table_->block(rows_[i], b);
-    uint16_t rise[B] = {};
-    for (uint32_t e = 0; e < blk.count; ++e) rise[CdfTable::stepIndex(blk.steps[e])] =
-          uint16_t(rise[CdfTable::stepIndex(blk.steps[e])] + CdfTable::stepRise(blk.steps[e]));
-    uint16_t f = uint16_t(blk.start);  // F <= Scale = 65535 everywhere, so no sum overflows
-    for (size_t w = 0; w < B; ++w) {
-      out.f[i][w] = f;
-      f = uint16_t(f + rise[w]);
-    }
+    for (uint32_t e = 0; e < blk.count; ++e)
+      add[CdfTable::stepIndex(blk.steps[e])] += scaledWeights_[i] * double(CdfTable::stepRise(blk.steps[e]));
   }
+  out.q[0] = br.qLo;
+  for (size_t w = 0; w < n; ++w) out.q[w + 1] = std::min(out.q[w] + add[w], br.qHi);
+  out.q[n] = br.qHi;
   out.block = b;
 }
 
 size_t ConnectionMixture::searchBlock(double xi, Bracket br, const BlockValues& values, double& q) const {
-  constexpr size_t B = CdfTable::BlockSize;
-  const size_t base = values.block * B;
-  while (br.hi - br.lo > 1) {
-    const size_t mid = br.lo + (br.hi - br.lo) / 2;
-    const double qMid = combine(mid, [&](int i) { return values.f[i][mid - base]; });
-    if (qMid <= xi) {
-      br.lo = mid;
-      br.qLo = qMid;
-    } else {
-      br.hi = mid;
-      br.qHi = qMid;
-    }
+  if (br.hi - br.lo <= 1) {  // a block of one index (the pool's last): no values needed
+    q = br.qHi - br.qLo;
+    return br.lo;
   }
-  q = br.qHi - br.qLo;
-  return br.lo;
+  const size_t base = values.block * CdfTable::BlockSize;
+  size_t lo = br.lo - base, hi = br.hi - base;  // values.q[lo] <= xi < values.q[hi]
+  while (hi - lo > 1) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (values.q[mid] <= xi) lo = mid;
+    else hi = mid;
+  }
+  q = values.q[lo + 1] - values.q[lo];
+  return base + lo;
 }
 
 size_t ConnectionMixture::sample(double xi, double& q) const {
   const Bracket br = findBlock(xi);
   BlockValues values;
-  if (br.hi - br.lo > 1) blockValues(br.lo / CdfTable::BlockSize, values);
+  if (br.hi - br.lo > 1) blockValues(br, values);
   return searchBlock(xi, br, values, q);
 }
 
@@ -129,7 +130,7 @@ void ConnectionMixture::sample(const double* xi, int n, size_t* index, double* q
     values.block = SIZE_MAX;
     for (int o = 0; o < m; ++o) {
       const int d = order[o];
-      if (br[d].hi - br[d].lo > 1 && values.block != br[d].lo / B) blockValues(br[d].lo / B, values);
+      if (br[d].hi - br[d].lo > 1 && values.block != br[d].lo / B) blockValues(br[d], values);
       index[first + d] = searchBlock(xi[first + d], br[d], values, q[first + d]);
     }
   }

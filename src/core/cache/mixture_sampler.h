@@ -60,10 +60,10 @@ class ConnectionMixture {
   Bracket findBlock(double xi) const;
   void prefetchBlock(const Bracket& br) const;
   struct BlockValues {
-    size_t block;                                    // which block f describes
-    uint16_t f[MaxNeighbours][CdfTable::BlockSize];  // F_i * Scale at each index of the block
+    size_t block;                           // which block q describes
+    double q[CdfTable::BlockSize + 1];      // Q at each index of the block and at its end
   };
-  void blockValues(size_t b, BlockValues& out) const;
+  void blockValues(const Bracket& br, BlockValues& out) const;
   size_t searchBlock(double xi, Bracket br, const BlockValues& values, double& q) const;
   static constexpr int MaxBatch = 16;
 
