@@ -20,6 +20,16 @@ void ImageBlock::reset(const Vec2i& offset, const Vec2i& size) {
 
 void ImageBlock::clear() { std::fill(data_.begin(), data_.end(), glm::dvec4(0.0)); }
 
+void ImageBlock::copyTo(double* out) const {
+  for (const glm::dvec4& v : data_)
+    for (int c = 0; c < 4; ++c) *out++ = v[c];
+}
+
+void ImageBlock::add(const double* sums) {
+  for (glm::dvec4& v : data_)
+    for (int c = 0; c < 4; ++c) v[c] += *sums++;
+}
+
 void ImageBlock::put(const Point2& raster, const Spectrum& value) {
   const float r = filter_->radius();
   const int w = size_.x + 2 * border_, h = size_.y + 2 * border_;
@@ -103,7 +113,14 @@ void Film::merge(const ImageBlock& block) {
   }
 }
 
-void Film::addSplats(const SplatList& splats) {
+void Film::addSplats(const SplatList& splats) { spreadSplats(splats, &splats_[0].x); }
+
+void Film::addLightImage(const double* lightImage) {
+  for (glm::dvec3& v : splats_)
+    for (int c = 0; c < 3; ++c) v[c] += *lightImage++;
+}
+
+void Film::spreadSplats(const SplatList& splats, double* lightImage) const {
   const float r = filter_->radius();
   for (const Splat& s : splats) {
     // Spread with the reconstruction filter, normalised so each splat keeps its energy.
@@ -121,7 +138,9 @@ void Film::addSplats(const SplatList& splats) {
         const int cx = x - cropOffset_.x;
         if (cx < 0 || cx >= cropSize_.x) continue;
         const double w = double(filter_->eval(float(y) + 0.5f - s.raster.y)) * filter_->eval(float(x) + 0.5f - s.raster.x);
-        if (w != 0.0) splats_[size_t(cy) * cropSize_.x + cx] += glm::dvec3(s.value) * (w / total);
+        if (w == 0.0) continue;
+        double* p = lightImage + (size_t(cy) * cropSize_.x + cx) * 3;
+        for (int c = 0; c < 3; ++c) p[c] += double(s.value[c]) * (w / total);
       }
     }
   }

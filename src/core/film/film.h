@@ -26,6 +26,11 @@ class ImageBlock {
   // Weighted sums (r, g, b, weight) including the border.
   const std::vector<glm::dvec4>& data() const { return data_; }
   void clear();
+  // The sums as flat doubles (r, g, b, weight per pixel, border included): how one pass's block
+  // is stored in a pass film and added to the sum of the passes (core/render/pass_film.h).
+  size_t doubleCount() const { return data_.size() * 4; }
+  void copyTo(double* out) const;
+  void add(const double* sums);
 
  private:
   Vec2i offset_{0}, size_{0};
@@ -65,6 +70,11 @@ class Film : public Object {
   void clearPixels();
   void merge(const ImageBlock& block);
   void addSplats(const SplatList& splats);
+  // The same spreading into another light image over the crop window (3 doubles per pixel), and
+  // adding such an image to the film's: one pass's splats travel as an image, not as a list.
+  void spreadSplats(const SplatList& splats, double* lightImage) const;
+  void addLightImage(const double* lightImage);
+  size_t lightImageDoubleCount() const { return size_t(cropSize_.x) * cropSize_.y * 3; }
   // The developed image over the crop window: sum / weight, plus splats * splatScale.
   Image develop(double splatScale) const;
 
