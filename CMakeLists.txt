@@ -39,6 +39,23 @@ find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 
+# Distributed rendering (docs/distributed.md): `mpirun -np N lightpath scene.xml`. Without MPI
+# the same binary renders on one process only; a plain run never initialises MPI either way.
+option(LIGHTPATH_MPI "Build with MPI for distributed rendering (Debian: libopenmpi-dev)" ON)
+set(LIGHTPATH_HAVE_MPI OFF)
+if(LIGHTPATH_MPI)
+  find_package(MPI COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(LIGHTPATH_HAVE_MPI ON)
+    message(STATUS "lightpath: MPI found (${MPI_C_LIBRARY_VERSION_STRING}); distributed rendering on")
+  else()
+    message(STATUS "lightpath: no MPI found; building without distributed rendering "
+                   "(tools/install-deps.sh installs libopenmpi-dev)")
+  endif()
+else()
+  message(STATUS "lightpath: LIGHTPATH_MPI=OFF; building without distributed rendering")
+endif()
+
 set(LIGHTPATH_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

@@ -1,4 +1,7 @@
 // lightpath: the command-line renderer.
+#include "distributed/agreement.h"
+#include "distributed/join.h"
+#include "distributed/launch.h"
 #include "options.h"
 #include "outputs.h"
 #include "overrides.h"
@@ -31,12 +34,29 @@ std::string isoTime() {
   return buf;
 }
 
+// "a, b, c" of one figure of every rank.
+template <class F>
+std::string perRank(const RenderResult& r, F figure) {
+  std::ostringstream os;
+  for (size_t i = 0; i < r.ranks.size(); ++i) os << (i ? ", " : "") << figure(r.ranks[i]);
+  return os.str();
+}
+
 void printStatistics(const RenderResult& r, const Image& img, const Integrator& integrator) {
   const double s = std::max(r.seconds, 1e-9);
   const uint64_t pixels = uint64_t(img.width) * img.height;
+  bool sameThreads = true;
+  for (const RankShare& share : r.ranks) sameThreads = sameThreads && share.threads == r.ranks[0].threads;
   std::ostringstream os;
   os << "Statistics:\n"
      << "  passes (spp)        " << r.passes << (r.interrupted ? " (interrupted)" : "") << "\n"
+     << "  ranks x threads     " << r.ranks.size() << " x "
+     << (sameThreads ? std::to_string(r.ranks[0].threads) : "(" + perRank(r, [](const RankShare& x) { return x.threads; }) + ")")
+     << "\n"
+     << "  passes per rank     " << perRank(r, [](const RankShare& x) { return x.passes; }) << "\n"
+     << "  reduction time      " << r.reductionSeconds << " s adding the passes at rank 0 ("
+     << double(r.passFilmBytes) / 1e6 << " MB per pass); exchanges per rank "
+     << perRank(r, [](const RankShare& x) { return x.exchangeSeconds; }) << " s\n"
      << "  render time         " << r.seconds << " s\n"
      << "  camera samples      " << pixels * r.passes << " (" << double(pixels * r.passes) / s << " /s)\n"
      << "  rays                " << r.counters.rays << " closest-hit, " << r.counters.shadowRays << " shadow ("
@@ -51,7 +71,22 @@ void printStatistics(const RenderResult& r, const Image& img, const Integrator& 
   std::cerr << os.str();
 }
 
-int renderScene(const std::string& path, const app::Options& o, const app::OutputPaths& out) {
+// The extra images (per-strategy images) of every rank summed at rank 0: each rank's hold its
+// own passes, normalised by the passes of the whole image. (They are sums over the render
+// threads' buffers, so they are not bit-exact across thread counts either; the image is.)
+void sumOverRanks(RenderGroup& group, std::vector<std::pair<std::string, Image>>& images) {
+  if (group.size() == 1) return;
+  for (auto& [name, img] : images) {
+    std::vector<double> sum(img.pixels.begin(), img.pixels.end());
+    group.sumAtRoot(sum);
+    for (size_t i = 0; i < sum.size(); ++i) img.pixels[i] = float(sum[i]);
+  }
+}
+
+// Parses and builds the scene as the options ask; only rank 0 checks the outputs (it alone
+// writes them). Returns an exit code, the messages of a failure in `report`.
+int loadScene(const std::string& path, const app::Options& o, const app::OutputPaths& out, bool checkOutputs,
+              std::ostream& report, std::shared_ptr<Scene>& scene) {
   XmlNodePtr root = parseSceneFile(path, o.defines);
   app::overrideIntegrator(*root, o.integrator);
   if (o.strategies) app::setIntegratorSwitch(*root, "strategies");
@@ -59,22 +94,21 @@ int renderScene(const std::string& path, const app::Options& o, const app::Outpu
   for (const auto& [name, value] : o.integratorParameters) app::setIntegratorParameter(*root, name, value);
   const std::vector<LoadError> missing = missingPlugins(*root);
   if (!missing.empty()) {
-    for (const auto& e : missing) std::cerr << e.describe() << "\n";
-    std::cerr << "lightpath: " << missing.size() << " plugin(s) missing for " << path << "\n";
+    for (const auto& e : missing) report << e.describe() << "\n";
+    report << "lightpath: " << missing.size() << " plugin(s) missing for " << path << "\n";
     return 1;
   }
   // Before the scene is built and rendered: a render must not be lost to an output that
   // cannot be written, and must never overwrite a file the scene reads.
-  if (!o.checkOnly) app::checkOutputs(out, *root);
+  if (!o.checkOnly && checkOutputs) app::checkOutputs(out, *root);
   app::addDefaultIntegrator(*root);
-  std::shared_ptr<Scene> scene;
   if (o.checkOnly) {
     // --check reports every problem it can find, not only the first (builder.h).
     std::vector<LoadError> errors;
     scene = buildSceneReportingAll(root, errors);
     if (!errors.empty()) {
-      for (const auto& e : errors) std::cerr << e.describe() << "\n";
-      std::cerr << "lightpath: " << errors.size() << " problem(s) in " << path << "\n";
+      for (const auto& e : errors) report << e.describe() << "\n";
+      report << "lightpath: " << errors.size() << " problem(s) in " << path << "\n";
       return 1;
     }
   } else {
@@ -83,6 +117,20 @@ int renderScene(const std::string& path, const app::Options& o, const app::Outpu
   Sampler& sampler = scene->sensor().sampler();
   if (o.seed) sampler.setSeed(*o.seed);
   if (o.spp) sampler.setSampleCount(int(*o.spp));
+  return 0;
+}
+
+// Renders one scene on every rank of `group` (the process alone without mpirun); rank 0 writes
+// the files and prints. `err`: this rank's own stderr (the other ranks' std::cerr is silent).
+int renderScene(RenderGroup& group, std::ostream& err, const std::string& path, const app::Options& o,
+                const app::OutputPaths& out) {
+  const bool root = group.rank() == 0;
+  std::shared_ptr<Scene> scene;
+  // Every rank loads the scene itself; one that cannot stops them all, with one message.
+  const int loaded = app::runOnEveryRank(
+      group, err, [&](std::ostream& report) { return loadScene(path, o, out, root, report, scene); });
+  if (loaded != 0) return loaded;
+  Sampler& sampler = scene->sensor().sampler();
   if (o.verbose) std::cerr << scene->toString();
   if (o.checkOnly) {
     if (!o.quiet) std::cerr << path << ": OK (" << scene->shapes().size() << " shapes, " << scene->emitters().size()
@@ -97,6 +145,7 @@ int renderScene(const std::string& path, const app::Options& o, const app::Outpu
   ro.stopAtSampleCount = o.spp.has_value();
   ro.progress = !o.quiet && !o.noProgress;
   ro.writeInterval = o.writeInterval;
+  ro.group = &group;
 
   auto metadata = [&](uint32_t passes, double seconds, const RenderResult* r) {
     ImageMetadata md{{"lightpath.version", LIGHTPATH_VERSION},
@@ -106,6 +155,7 @@ int renderScene(const std::string& path, const app::Options& o, const app::Outpu
                      {"lightpath.seed", std::to_string(sampler.seed())},
                      {"lightpath.sampler", sampler.toString()},
                      {"lightpath.renderTime", std::to_string(seconds)},
+                     {"lightpath.ranks", std::to_string(group.size())},
                      {"lightpath.date", isoTime()}};
     for (const auto& [k, v] : scene->integrator().parameters()) md.emplace_back("lightpath.integrator." + k, v);
     for (const auto& [k, v] : o.defines) md.emplace_back("lightpath.define." + k, v);
@@ -133,12 +183,21 @@ int renderScene(const std::string& path, const app::Options& o, const app::Outpu
     std::cerr << "lightpath: interrupted before the first pass finished; nothing was written\n";
     return interruptExitCode();
   }
-  writeEXR(exrPath, r.image, metadata(r.passes, r.seconds, &r));
-  writePNG(pngPath, r.image);
-  for (const auto& [name, img] : scene->integrator().extraImages(r.passes)) {
-    const std::string extra = fs::path(exrPath).replace_extension("").string() + "-" + name + ".exr";
-    writeEXR(extra, img, metadata(r.passes, r.seconds, &r));
-  }
+  std::vector<std::pair<std::string, Image>> extras = scene->integrator().extraImages(r.passes);
+  sumOverRanks(group, extras);
+  // Rank 0 writes; the others wait to learn whether it could, before any of them goes on to
+  // the next scene of the command line.
+  const int written = app::runOnEveryRank(group, err, [&](std::ostream&) {
+    if (!root) return 0;
+    writeEXR(exrPath, r.image, metadata(r.passes, r.seconds, &r));
+    writePNG(pngPath, r.image);
+    for (const auto& [name, img] : extras) {
+      const std::string extra = fs::path(exrPath).replace_extension("").string() + "-" + name + ".exr";
+      writeEXR(extra, img, metadata(r.passes, r.seconds, &r));
+    }
+    return 0;
+  });
+  if (written != 0) return written;
   if (!o.quiet) {
     printStatistics(r, r.image, scene->integrator());
     std::cerr << "Wrote " << exrPath << " and " << pngPath << "\n";
@@ -183,6 +242,21 @@ void listPlugins() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Joined before anything is printed, so that the other ranks' output can be silenced: under
+  // mpirun, rank 0 alone prints (usage errors, warnings, progress, statistics) and writes.
+  app::Membership membership;
+  try {
+    membership = app::joinRenderGroup();
+  } catch (const std::exception& e) {
+    if (app::launchEnvironment().worldRank == 0) std::cerr << "lightpath: " << e.what() << "\n";
+    return 1;
+  }
+  RenderGroup& group = membership.group();
+  std::ostream rankErr(std::cerr.rdbuf());  // this rank's own stderr, for a report only it can give
+  if (group.rank() != 0) {
+    std::cout.rdbuf(nullptr);
+    std::cerr.rdbuf(nullptr);
+  }
   app::Options o;
   const int rc = app::parseOptions(argc, argv, o);
   if (rc >= 0) return rc;
@@ -201,21 +275,23 @@ int main(int argc, char** argv) {
     }
     installInterruptHandler();
     std::vector<app::OutputPaths> outputs;
-    for (const std::string& scene : o.scenes) outputs.push_back(app::outputPathsFor(scene, o.output));
-    app::checkDistinct(o.scenes, outputs);
+    const int named = app::runOnEveryRank(group, rankErr, [&](std::ostream&) {
+      for (const std::string& scene : o.scenes) outputs.push_back(app::outputPathsFor(scene, o.output));
+      app::checkDistinct(o.scenes, outputs);
+      return 0;
+    });
+    if (named != 0) return named;
     for (size_t i = 0; i < o.scenes.size(); ++i) {
-      const int r = renderScene(o.scenes[i], o, outputs[i]);
+      const int r = renderScene(group, rankErr, o.scenes[i], o, outputs[i]);
       if (r != 0) return r;
     }
-  } catch (const Interrupted& e) {
-    std::cerr << "lightpath: " << e.what() << "; nothing was written\n";
-    return interruptExitCode();
-  } catch (const LoadError& e) {
-    std::cerr << e.describe() << "\n";
-    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "lightpath: error: " << e.what() << "\n";
-    return 1;
+    // Every step whose failure can differ between ranks is agreed on (runOnEveryRank), so only
+    // an error inside the render gets here (an intermediate image that cannot be written, ...).
+    if (group.size() == 1) return app::reportFailure(e, std::cerr);
+    // The other ranks may be waiting for this one in an exchange: nothing but an abort ends them.
+    rankErr << "lightpath: " << group.describeRank() << ":\n";
+    group.abortAll(app::reportFailure(e, rankErr));
   }
   return 0;
 }
