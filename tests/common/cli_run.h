@@ -13,10 +13,9 @@ struct CliRun {
   std::string output;    // stdout and stderr
 };
 
-// `lightpath <args>` through the shell (args are quoted by the caller where needed), in the
-// folder `workdir` when one is given.
-inline CliRun runLightpath(const std::string& args, const std::string& workdir = "") {
-  const std::string cmd = (workdir.empty() ? "" : "cd '" + workdir + "' && ") + lightpathExe() + " " + args + " 2>&1";
+// A shell command line (a launcher around lightpath, ...), its stdout and stderr together.
+inline CliRun runLightpathCommand(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -27,6 +26,12 @@ inline CliRun runLightpath(const std::string& args, const std::string& workdir =
   r.crashed = WIFSIGNALED(status);
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// `lightpath <args>` through the shell (args are quoted by the caller where needed), in the
+// folder `workdir` when one is given.
+inline CliRun runLightpath(const std::string& args, const std::string& workdir = "") {
+  return runLightpathCommand((workdir.empty() ? "" : "cd '" + workdir + "' && ") + lightpathExe() + " " + args);
 }
 
 }  // namespace lptest
