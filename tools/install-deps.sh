@@ -8,6 +8,7 @@ packages=(
   libembree-dev libopenexr-dev libglm-dev libnanoflann-dev libpugixml-dev libtbb-dev
   libtinyobjloader-dev libstb-dev zlib1g-dev libboost-dev libboost-program-options-dev libboost-math-dev
   libgtest-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
   python3 python3-numpy python3-matplotlib
 )
 if [ "${1:-}" = --sanitizer ]; then
