@@ -158,8 +158,9 @@ TEST_F(Distributed, TimeLimitGivesAnImageOfWholePasses) {
 }
 
 TEST_F(Distributed, InterruptingTheLauncherWritesThePartialImageOnce) {
-  // SIGINT to mpirun after 3 s (it passes SIGTERM on to the ranks) of a render of 10^6 passes.
-  const lptest::CliRun run = mpirun(2, "-z -p 1 --spp 1000000 --seed 5 -o int.exr room.xml", "-s INT 3");
+  // SIGINT to mpirun after 5 s (it passes SIGTERM on to the ranks) of a render of 10^6 passes: time
+  // enough for the launcher to start both ranks and a first pass on a loaded CI machine.
+  const lptest::CliRun run = mpirun(2, "-z -p 1 --spp 1000000 --seed 5 -o int.exr room.xml", "-s INT 5");
   EXPECT_NE(run.exitCode, 0) << run.output;
   EXPECT_EQ(count(run.output, "the partial image was written"), 1u) << run.output;
   ASSERT_TRUE(fs::exists(file("int.exr"))) << run.output;
