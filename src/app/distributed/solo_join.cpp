@@ -9,9 +9,11 @@ bool builtWithMpi() { return false; }
 
 Membership joinRenderGroup() {
   const LaunchEnvironment env = launchEnvironment();
-  if (env.worldSize > 1)
+  // A launcher that names no world size (PMIx) still names ranks: any rank but 0 means several.
+  if (env.worldSize > 1 || env.worldRank > 0)
     throw std::runtime_error("this lightpath was built without MPI (LIGHTPATH_MPI=OFF or no MPI found by cmake), "
-                             "but it was started as one of " + std::to_string(env.worldSize) +
+                             "but it was started as one of " +
+                             (env.worldSize > 1 ? std::to_string(env.worldSize) : std::string("several")) +
                              " ranks; each would render the whole image. Rebuild with MPI "
                              "(tools/install-deps.sh installs it) or run it without mpirun");
   return Membership();

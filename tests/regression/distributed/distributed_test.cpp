@@ -5,7 +5,9 @@
 //  - Ctrl-C on the launcher writes the partial image of whole passes once;
 //  - a missing mesh stops every rank with one message and a non-zero exit, without a hang,
 //    also when only some ranks miss it.
-// Skipped with the reason when lightpath was built without MPI or Open MPI's mpirun is missing.
+// Skipped with the reason when lightpath was built without MPI or Open MPI's mpirun is missing,
+// unless LIGHTPATH_REQUIRE_MPI is set (CI sets it): then they fail, so that a machine where
+// cmake found no MPI cannot pass by skipping them all.
 #include "common/cli_run.h"
 #include "common/paths.h"
 #include "common/scratch.h"
@@ -73,14 +75,26 @@ std::string findMpirun() {
   return "";
 }
 
+bool mpiRequired() {
+  const char* v = std::getenv("LIGHTPATH_REQUIRE_MPI");
+  return v && *v && std::string(v) != "0";
+}
+
+// Skips with `why`, or fails with it where MPI is required.
+#define SKIP_OR_FAIL_WITHOUT_MPI(why)                                         \
+  do {                                                                        \
+    if (mpiRequired()) FAIL() << why << " (LIGHTPATH_REQUIRE_MPI is set)";    \
+    GTEST_SKIP() << why;                                                      \
+  } while (0)
+
 class Distributed : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!LIGHTPATH_TEST_HAVE_MPI) GTEST_SKIP() << "lightpath was built without MPI (LIGHTPATH_MPI=OFF or no MPI found)";
+    if (!LIGHTPATH_TEST_HAVE_MPI) SKIP_OR_FAIL_WITHOUT_MPI("lightpath was built without MPI (LIGHTPATH_MPI=OFF or no MPI found)");
     mpirun_ = findMpirun();
-    if (mpirun_.empty()) GTEST_SKIP() << "mpirun not found on PATH (Debian: openmpi-bin)";
+    if (mpirun_.empty()) SKIP_OR_FAIL_WITHOUT_MPI("mpirun not found on PATH (Debian: openmpi-bin)");
     if (lptest::runLightpathCommand(mpirun_ + " --version").output.find("Open MPI") == std::string::npos)
-      GTEST_SKIP() << mpirun_ << " is not Open MPI's mpirun (these tests use its options)";
+      SKIP_OR_FAIL_WITHOUT_MPI(mpirun_ + " is not Open MPI's mpirun (these tests use its options)");
     dir_ = std::make_unique<lptest::ScratchDir>("distributed");
     scene_ = dir_->write("room.xml", sceneXml);
     dir_->write("floor.obj", floorObj);
@@ -89,11 +103,14 @@ class Distributed : public ::testing::Test {
   // Open MPI wants --allow-run-as-root; more ranks than cores, --oversubscribe; no binding, so
   // that -p alone sets the threads; no single-copy transport, which containers often forbid
   // (ptrace). `timeout` turns a hang into exit code 124 instead of a stuck test.
+  std::string mpirunLine(int ranks, const std::string& args) const {
+    return mpirun_ + " --allow-run-as-root --oversubscribe --bind-to none"
+                     " --mca btl_vader_single_copy_mechanism none -np " + std::to_string(ranks) + " " +
+           lptest::lightpathExe() + " " + args;
+  }
   lptest::CliRun mpirun(int ranks, const std::string& args, const std::string& timeout = "120") {
-    return lptest::runLightpathCommand("cd '" + dir_->path.string() + "' && timeout " + timeout + " " + mpirun_ +
-                                       " --allow-run-as-root --oversubscribe --bind-to none"
-                                       " --mca btl_vader_single_copy_mechanism none -np " + std::to_string(ranks) +
-                                       " " + lptest::lightpathExe() + " " + args);
+    return lptest::runLightpathCommand("cd '" + dir_->path.string() + "' && timeout " + timeout + " " +
+                                       mpirunLine(ranks, args));
   }
   lptest::CliRun plain(const std::string& args) { return lptest::runLightpath(args, dir_->path.string()); }
   std::string file(const std::string& name) const { return dir_->file(name); }
@@ -158,9 +175,17 @@ TEST_F(Distributed, TimeLimitGivesAnImageOfWholePasses) {
 }
 
 TEST_F(Distributed, InterruptingTheLauncherWritesThePartialImageOnce) {
-  // SIGINT to mpirun after 5 s (it passes SIGTERM on to the ranks) of a render of 10^6 passes: time
-  // enough for the launcher to start both ranks and a first pass on a loaded CI machine.
-  const lptest::CliRun run = mpirun(2, "-z -p 1 --spp 1000000 --seed 5 -o int.exr room.xml", "-s INT 5");
+  // SIGINT to mpirun (it passes SIGTERM on to the ranks) of a render of 10^6 passes, sent once
+  // rank 0 has written a first intermediate image (-r), so after whole passes however slowly the
+  // machine starts the ranks; `timeout -k` ends the test if anything hangs.
+  const std::string script = dir_->write(
+      "interrupt.sh", mpirunLine(2, "-z -p 1 -r 0.2 --spp 1000000 --seed 5 -o int.exr room.xml") +
+                          " &\nlauncher=$!\n"
+                          "for i in $(seq 1200); do [ -f int.exr ] && break; sleep 0.1; done\n"
+                          "sleep 0.5\nkill -INT $launcher\nwait $launcher\n");
+  const lptest::CliRun run =
+      lptest::runLightpathCommand("cd '" + dir_->path.string() + "' && timeout -k 10 180 sh " + script);
+  EXPECT_NE(run.exitCode, 124) << "the ranks hung: " << run.output;
   EXPECT_NE(run.exitCode, 0) << run.output;
   EXPECT_EQ(count(run.output, "the partial image was written"), 1u) << run.output;
   ASSERT_TRUE(fs::exists(file("int.exr"))) << run.output;
