@@ -6,9 +6,11 @@
 // the estimator unbiased: a pool vertex that the query point sees but every nearby record saw as
 // occluded would otherwise have q(j) = 0 and its contribution would be lost (PCBPT notes).
 // Sampling inverts the mixture's CDF Q(j) = (1 - u) sum_k w_k F_k(j) + u j / P by a binary
-// search that evaluates the k CDFs only at the probed indices ("lazy" search, thesis sec. 4.2):
-// no per-query array. q(j) = Q(j + 1) - Q(j) with the same arithmetic, so the probability used
-// in the estimator is exactly that of the draw.
+// search that evaluates the k CDFs only where it probes ("lazy" search, thesis sec. 4.2): at
+// block boundaries (every 32 indices) from the rows' heads, then inside the one block reached
+// from the k rows' entries there. No array over the pool is built per query. The draw's
+// q(j) = Q(j + 1) - Q(j) is taken from the same search's values, so the probability used in the
+// estimator is exactly that of the draw; pmf(j) gives the same q up to rounding.
 #pragma once
 #include "core/cache/cdf_table.h"
 #include <cstddef>
