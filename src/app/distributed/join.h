@@ -22,7 +22,4 @@ class Membership {
 // without MPI but started as one of several ranks: each would render and write the whole image).
 Membership joinRenderGroup();
 
-// Whether this build can render on several processes.
-bool builtWithMpi();
-
 }  // namespace lp::app

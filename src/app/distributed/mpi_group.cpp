@@ -109,8 +109,6 @@ class MpiGroup final : public RenderGroup {
 
 }  // namespace
 
-bool builtWithMpi() { return true; }
-
 Membership joinRenderGroup() {
   if (!launchEnvironment().underLauncher) return Membership();
   return Membership(std::make_unique<MpiGroup>());

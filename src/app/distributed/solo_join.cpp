@@ -5,8 +5,6 @@
 
 namespace lp::app {
 
-bool builtWithMpi() { return false; }
-
 Membership joinRenderGroup() {
   const LaunchEnvironment env = launchEnvironment();
   // A launcher that names no world size (PMIx) still names ranks: any rank but 0 means several.
