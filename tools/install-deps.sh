@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libembree-dev libopenexr-dev libglm-dev libnanoflann-dev libpugixml-dev libtbb-dev
-  libtinyobjloader-dev libstb-dev zlib1g-dev libboost-dev libboost-program-options-dev libboost-math-dev
+  libtinyobjloader-dev libstb-dev libjpeg62-turbo-dev zlib1g-dev libboost-dev libboost-program-options-dev libboost-math-dev
   libgtest-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
   python3 python3-numpy python3-matplotlib

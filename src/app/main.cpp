@@ -27,6 +27,20 @@ namespace {
 // 128 + the signal that interrupted the render, as a shell reports it (SIGINT by default).
 int interruptExitCode() { return 128 + (interruptSignal() != 0 ? interruptSignal() : 2); }
 
+const auto processStart = std::chrono::steady_clock::now();
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Where one scene's load time went (docs/performance.md).
+struct LoadTimes {
+  double parse = 0.0;  // XML, includes and defines
+  BuildReport build;   // objects (meshes, images, plugins) and the acceleration structure
+  double accel = 0.0;
+  double sinceProcessStart = 0.0;  // when the render began
+};
+
 std::string isoTime() {
   std::time_t t = std::time(nullptr);
   char buf[64];
@@ -42,13 +56,17 @@ std::string perRank(const RenderResult& r, F figure) {
   return os.str();
 }
 
-void printStatistics(const RenderResult& r, const Image& img, const Integrator& integrator) {
+void printStatistics(const RenderResult& r, const Image& img, const Integrator& integrator, const LoadTimes& load) {
   const double s = std::max(r.seconds, 1e-9);
   const uint64_t pixels = uint64_t(img.width) * img.height;
   bool sameThreads = true;
   for (const RankShare& share : r.ranks) sameThreads = sameThreads && share.threads == r.ranks[0].threads;
   std::ostringstream os;
   os << "Statistics:\n"
+     << "  scene load          " << load.parse + load.build.seconds << " s (parse " << load.parse << ", objects "
+     << load.build.seconds - load.accel << (load.build.parallel ? " in parallel" : " one after another")
+     << ", acceleration " << load.accel << "); the render began " << load.sinceProcessStart
+     << " s after the process started\n"
      << "  passes (spp)        " << r.passes << (r.interrupted ? " (interrupted)" : "") << "\n"
      << "  ranks x threads     " << r.ranks.size() << " x "
      << (sameThreads ? std::to_string(r.ranks[0].threads) : "(" + perRank(r, [](const RankShare& x) { return x.threads; }) + ")")
@@ -86,8 +104,10 @@ void sumOverRanks(RenderGroup& group, std::vector<std::pair<std::string, Image>>
 // Parses and builds the scene as the options ask; only rank 0 checks the outputs (it alone
 // writes them). Returns an exit code, the messages of a failure in `report`.
 int loadScene(const std::string& path, const app::Options& o, const app::OutputPaths& out, bool checkOutputs,
-              std::ostream& report, std::shared_ptr<Scene>& scene) {
+              std::ostream& report, std::shared_ptr<Scene>& scene, LoadTimes& times) {
+  const auto parseStart = std::chrono::steady_clock::now();
   XmlNodePtr root = parseSceneFile(path, o.defines);
+  times.parse = secondsSince(parseStart);
   app::overrideIntegrator(*root, o.integrator);
   if (o.strategies) app::setIntegratorSwitch(*root, "strategies");
   if (o.inner) app::setIntegratorSwitch(*root, "inner");
@@ -112,7 +132,8 @@ int loadScene(const std::string& path, const app::Options& o, const app::OutputP
       return 1;
     }
   } else {
-    scene = buildScene(root);
+    scene = buildScene(root, &times.build);
+    times.accel = scene->accelBuildSeconds();
   }
   Sampler& sampler = scene->sensor().sampler();
   if (o.seed) sampler.setSeed(*o.seed);
@@ -126,9 +147,10 @@ int renderScene(RenderGroup& group, std::ostream& err, const std::string& path, 
                 const app::OutputPaths& out) {
   const bool root = group.rank() == 0;
   std::shared_ptr<Scene> scene;
+  LoadTimes loadTimes;
   // Every rank loads the scene itself; one that cannot stops them all, with one message.
   const int loaded = app::runOnEveryRank(
-      group, err, [&](std::ostream& report) { return loadScene(path, o, out, root, report, scene); });
+      group, err, [&](std::ostream& report) { return loadScene(path, o, out, root, report, scene, loadTimes); });
   if (loaded != 0) return loaded;
   Sampler& sampler = scene->sensor().sampler();
   if (o.verbose) std::cerr << scene->toString();
@@ -177,6 +199,7 @@ int renderScene(RenderGroup& group, std::ostream& err, const std::string& path, 
     writeEXR(name.str(), img, metadata(passes, seconds, nullptr));
   };
   if (!o.quiet) std::cerr << "Rendering " << path << " with " << scene->integrator().toString() << "\n";
+  loadTimes.sinceProcessStart = secondsSince(processStart);
   RenderResult r = render(*scene, ro);
   if (r.passes == 0) {
     // Interrupted before one whole pass: there is no image, and an existing file stays as it is.
@@ -199,7 +222,7 @@ int renderScene(RenderGroup& group, std::ostream& err, const std::string& path, 
   });
   if (written != 0) return written;
   if (!o.quiet) {
-    printStatistics(r, r.image, scene->integrator());
+    printStatistics(r, r.image, scene->integrator(), loadTimes);
     std::cerr << "Wrote " << exrPath << " and " << pngPath << "\n";
   }
   if (r.interrupted) {

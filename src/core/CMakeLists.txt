@@ -8,5 +8,5 @@ target_compile_definitions(lightpath-core PUBLIC GLM_FORCE_XYZW_ONLY GLM_FORCE_C
   LIGHTPATH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lightpath-core
   PUBLIC TBB::tbb
-  PRIVATE embree OpenEXR::OpenEXR pugixml::pugixml ZLIB::ZLIB tinyobjloader::tinyobjloader ${CMAKE_DL_LIBS})
+  PRIVATE embree OpenEXR::OpenEXR pugixml::pugixml ZLIB::ZLIB tinyobjloader::tinyobjloader JPEG::JPEG ${CMAKE_DL_LIBS})
 target_compile_definitions(lightpath-core PRIVATE LIGHTPATH_DEFAULT_PLUGIN_DIR="${LIGHTPATH_PLUGIN_DIR}")

@@ -8,6 +8,7 @@ namespace lp {
 namespace {
 std::mutex logMutex;
 std::atomic<size_t> warnings{0};
+thread_local std::vector<KeptWarning>* keptWarnings = nullptr;  // set by a WarningCapture
 }  // namespace
 
 LogConfig& logConfig() {
@@ -29,6 +30,10 @@ void logDebug(const std::string& message) {
 
 void logWarning(const SourceLocation& where, const std::string& message) {
   if (logConfig().warningsAreErrors) throw LoadError(where, message + " (warnings are errors: -w)");
+  if (keptWarnings) {
+    keptWarnings->push_back(KeptWarning{where, message});
+    return;
+  }
   ++warnings;
   if (logConfig().level > LogLevel::Warn) return;
   std::lock_guard<std::mutex> lock(logMutex);
@@ -37,5 +42,12 @@ void logWarning(const SourceLocation& where, const std::string& message) {
 }
 
 size_t warningCount() { return warnings.load(); }
+
+WarningCapture::WarningCapture(std::vector<KeptWarning>& into) : previous_(keptWarnings) { keptWarnings = &into; }
+WarningCapture::~WarningCapture() { keptWarnings = previous_; }
+
+void printKept(const std::vector<KeptWarning>& kept) {
+  for (const KeptWarning& w : kept) logWarning(w.where, w.message);
+}
 
 }  // namespace lp

@@ -22,6 +22,9 @@ std::string lowerCaseExtension(const std::string& path);
 // Format readers; the caller picked the format from the extension.
 Image readEXRFile(const std::string& path);
 Image readStbFile(const std::string& path, const std::string& extension);
+// A whole JPEG file through libjpeg into `image`; false (nothing decoded) for colour spaces it
+// does not turn into grey or RGB, which stb_image then decodes. Throws LoadError for a corrupt file.
+bool readJpegBytes(const std::string& path, const std::vector<uint8_t>& bytes, Image& image);
 
 // Container checks that catch a truncated file before stb decodes part of it. Each throws a
 // LoadError naming the path when the file ends before its final chunk / marker.

@@ -6,6 +6,7 @@
 #include "core/properties.h"
 #include <deque>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,8 @@ class PluginRegistry {
   static PluginRegistry& instance();
 
   // Creates an object; loads the plugin library first when needed. Throws LoadError (at the
-  // object's location) for an unknown name, listing the available ones.
+  // object's location) for an unknown name, listing the available ones. Safe to call from
+  // several threads at once (the parallel scene build does); the other members are not.
   ObjectPtr create(ObjectKind kind, const std::string& name, const Properties& props);
   bool exists(ObjectKind kind, const std::string& name);
   // All names of a kind: built-ins plus the <name>.so files in the plugin directories.
@@ -62,6 +64,7 @@ class PluginRegistry {
   std::string findLibraryFile(const std::string& name) const;
 
   std::deque<Entry> entries_;  // a deque: factories may register more entries while running
+  std::mutex createMutex_;     // create(): finding or loading the entry, not running its factory
   std::vector<std::string> loadedPaths_;
 };
 

@@ -98,8 +98,14 @@ PluginRegistry::Entry* PluginRegistry::loadLibrary(ObjectKind kind, const std::s
 }
 
 ObjectPtr PluginRegistry::create(ObjectKind kind, const std::string& name, const Properties& props) {
-  Entry* e = findLoaded(kind, name);
-  if (!e && isLoadable(kind)) e = loadLibrary(kind, name, props.location());
+  Entry* e = nullptr;
+  {
+    // Entries never move (a deque) and are never removed, so the factory runs unlocked: it may
+    // create objects itself, and other threads build theirs meanwhile.
+    std::lock_guard<std::mutex> lock(createMutex_);
+    e = findLoaded(kind, name);
+    if (!e && isLoadable(kind)) e = loadLibrary(kind, name, props.location());
+  }
   if (!e)
     throw LoadError(props.location(), std::string("unknown ") + kindName(kind) + " plugin \"" + name +
                                           "\"; available: " + joinNames(available(kind)));

@@ -10,9 +10,19 @@
 
 namespace lp {
 
+// How a build went, for the load report of the statistics block.
+struct BuildReport {
+  double seconds = 0.0;   // wall time of the whole build, the scene's acceleration structure included
+  bool parallel = false;  // the objects were built in parallel (false: one after another, as
+                          // after any error, a reference cycle or -w; see Builder::prebuild)
+};
+
 // Builds the scene the tree describes, as it is: nothing is added, so a scene that names no
 // integrator has none (the command line gives such a scene its default before building).
-std::shared_ptr<Scene> buildScene(const XmlNodePtr& root);
+// Objects that do not depend on each other are built at the same time, on the threads that
+// tbb allows (lightpath -p); the scene, the warnings and the errors are those of a build one
+// object after another.
+std::shared_ptr<Scene> buildScene(const XmlNodePtr& root, BuildReport* report = nullptr);
 // The same, going on after an error (lightpath --check): each top-level object of the scene is
 // built in turn and the first error of each is added to `errors`; objects that only fail
 // because they use a failed one add nothing. Then the scene itself. Returns the scene, or null

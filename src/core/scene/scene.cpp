@@ -1,4 +1,5 @@
 #include "core/scene/scene.h"
+#include <chrono>
 #include "core/accel/ray_offset.h"
 #include "core/bsdf/bsdf.h"
 #include "core/log.h"
@@ -91,7 +92,9 @@ Scene::Scene(const Properties& props) {
     weights.push_back(std::max(0.f, luminance(emitters_[i]->power())));
   }
   lightSelection_.build(weights);
+  const auto accelStart = std::chrono::steady_clock::now();
   accel_ = std::make_unique<Accel>(shapes_);
+  accelSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - accelStart).count();
 }
 
 bool Scene::intersect(const Ray& ray, SurfaceInteraction& si) const {

@@ -42,6 +42,8 @@ class Scene : public Object {
 
   Point3 boundsCenter() const { return center_; }
   float boundsRadius() const { return radius_; }
+  // Wall seconds the acceleration structure (Embree's BVH) took to build, for the load report.
+  double accelBuildSeconds() const { return accelSeconds_; }
 
  private:
   std::vector<std::shared_ptr<Shape>> shapes_;
@@ -53,6 +55,7 @@ class Scene : public Object {
   DiscreteDistribution lightSelection_;
   Point3 center_{0.f};
   float radius_ = 1.f;
+  double accelSeconds_ = 0.0;
 };
 
 }  // namespace lp

@@ -1,4 +1,7 @@
 #include "core/texture/bitmap_texels.h"
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 #include <cmath>
 
 namespace lp {
@@ -49,12 +52,19 @@ void linearizeImage(Image& image, float gamma) {
     in8[k] = float(k) * (1.f / 255.f);  // as the 8-bit readers scale (stb_io.cpp)
     out8[k] = decodeStoredValue(in8[k], effective);
   }
-  for (size_t i = 0; i < image.pixels.size(); ++i) {
-    if (hasAlpha && i % c == c - 1) continue;
-    const float v = image.pixels[i];
-    const long k = std::lround(v * 255.f);
-    image.pixels[i] = k >= 0 && k < 256 && in8[k] == v ? out8[k] : decodeStoredValue(v, effective);
-  }
+  const size_t colourChannels = hasAlpha ? c - 1 : c;
+  // Each value on its own, so the parallel loop gives the very floats of a sequential one.
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, image.pixels.size() / c, 16384), [&](const auto& texels) {
+    for (size_t t = texels.begin(); t != texels.end(); ++t)
+      for (size_t k = 0; k < colourChannels; ++k) {
+        float& value = image.pixels[t * c + k];
+        // The table entry value would come from if it is k / 255 (a guess that the comparison
+        // below checks, so any other value takes the exact path).
+        const float scaled = value * 255.f + 0.5f;
+        const int entry = scaled >= 0.f && scaled < 256.f ? int(scaled) : 0;
+        value = in8[entry] == value ? out8[entry] : decodeStoredValue(value, effective);
+      }
+  });
   image.displayEncoded = false;
 }
 
@@ -125,18 +135,36 @@ void TexelGrid::nearest(const Point2& uv, WrapMode wrapU, WrapMode wrapV, float*
 
 std::vector<float> TexelGrid::channelMeans() const {
   const int c = image_.channels;
-  std::vector<double> sums(c, 0.0);
-  for (size_t i = 0; i < image_.pixels.size(); ++i) sums[i % c] += image_.pixels[i];
+  // Sums of fixed blocks of texels added in a fixed tree (parallel_deterministic_reduce), so
+  // the rounding, and the mean, is the same for every thread count.
+  struct Sums {
+    double s[4] = {0.0, 0.0, 0.0, 0.0};
+  };
+  const float* texels = image_.pixels.data();
+  const Sums sums = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<size_t>(0, image_.pixels.size() / size_t(c), 65536), Sums{},
+      [&](const tbb::blocked_range<size_t>& r, Sums acc) {
+        for (size_t t = r.begin(); t != r.end(); ++t)
+          for (int k = 0; k < c && k < 4; ++k) acc.s[k] += texels[t * size_t(c) + size_t(k)];
+        return acc;
+      },
+      [](Sums a, const Sums& b) {
+        for (int k = 0; k < 4; ++k) a.s[k] += b.s[k];
+        return a;
+      });
   const double n = double(image_.width) * double(image_.height);
   std::vector<float> means(c, 0.f);
-  for (int k = 0; k < c; ++k) means[k] = n > 0 ? float(sums[k] / n) : 0.f;
+  for (int k = 0; k < c; ++k) means[k] = n > 0 ? float(sums.s[k] / n) : 0.f;
   return means;
 }
 
 std::vector<float> TexelGrid::channelMaxima() const {
   const int c = image_.channels;
-  std::vector<float> maxima(c, -Infinity);
-  for (size_t i = 0; i < image_.pixels.size(); ++i) maxima[i % c] = std::max(maxima[i % c], image_.pixels[i]);
+  float largest[4] = {-Infinity, -Infinity, -Infinity, -Infinity};
+  const float* p = image_.pixels.data();
+  for (size_t t = 0, n = image_.pixels.size() / size_t(c); t < n; ++t, p += c)
+    for (int k = 0; k < c && k < 4; ++k) largest[k] = std::max(largest[k], p[k]);
+  std::vector<float> maxima(largest, largest + c);
   return maxima;
 }
 
