@@ -59,14 +59,23 @@ def bench_files(shared, names):
     return found
 
 
+def samples_per_second(stats):
+    return float(re.search(r"\(([\d.e+]+) /s\)", stats["camera samples"]).group(1))
+
+
+def render_began(stats):
+    """Seconds from process start to the render, from a build that reports it (else nan)."""
+    m = re.search(r"the render began ([\d.e+-]+) s after", stats.get("scene load", ""))
+    return float(m.group(1)) if m else float("nan")
+
+
 def timed_render(exe, scene, integrator, spp, threads, out_dir):
-    """One render: (samples/s, rays/s, load seconds)."""
+    """One render: (samples/s, rays/s, load seconds, render-began seconds)."""
     start = time.monotonic()
     stats = render(exe, scene, integrator, spp, threads, [], out_dir)
     wall = time.monotonic() - start
-    samples = float(re.search(r"\(([\d.e+]+) /s\)", stats["camera samples"]).group(1))
     rays = float(re.search(r"\(([\d.e+]+) M/s\)", stats["rays"]).group(1)) * 1e6
-    return samples, rays, wall - seconds(stats, "render time")
+    return samples_per_second(stats), rays, wall - seconds(stats, "render time"), render_began(stats)
 
 
 def commit_of(build):
@@ -113,10 +122,11 @@ def main():
              "%s; %s; %d rounds in turn per row, threads %s; bench settings at the spp below (pcbpt a quarter)." %
              (datetime.date.today().isoformat(), machine(), args.rounds, args.threads or "all"), "",
              "Ratios are new / base per round: median (min-max); above 1 the new build is faster. Load: the "
-             "process's wall time less its render time, median seconds.", "",
+             "process's wall time less its render time, median seconds (process start, scene load and writing "
+             "the image); first pass: when the new build's render began, from its own statistics.", "",
              "| scene | integrator | spp | samples/s base | samples/s new | new / base | rays/s new / base "
-             "| load base [s] | load new [s] |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| load base [s] | load new [s] | first pass new [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for line in lines:
         print(line, flush=True)
     with tempfile.TemporaryDirectory() as out_dir:
@@ -129,10 +139,10 @@ def main():
                         got[key].append(timed_render(exes[key], scene, integrator, n, args.threads, out_dir))
                 ratio = [new[0] / base[0] for base, new in zip(got["base"], got["new"])]
                 rays = [new[1] / base[1] for base, new in zip(got["base"], got["new"])]
-                med = {k: [statistics.median(r[i] for r in v) for i in range(3)] for k, v in got.items()}
-                row = "| %s | %s | %d | %.0f | %.0f | %.3f (%.3f-%.3f) | %.3f | %.2f | %.2f |" % (
+                med = {k: [statistics.median(r[i] for r in v) for i in range(4)] for k, v in got.items()}
+                row = "| %s | %s | %d | %.0f | %.0f | %.3f (%.3f-%.3f) | %.3f | %.2f | %.2f | %.2f |" % (
                     name, integrator, n, med["base"][0], med["new"][0], statistics.median(ratio), min(ratio),
-                    max(ratio), statistics.median(rays), med["base"][2], med["new"][2])
+                    max(ratio), statistics.median(rays), med["base"][2], med["new"][2], med["new"][3])
                 lines.append(row)
                 print(row, flush=True)
     if args.out:

@@ -1,5 +1,6 @@
 #include "core/render/renderer.h"
 #include "core/error.h"
+#include "core/render/float_mode.h"
 #include "core/render/pass_film.h"
 #include "core/render/progress.h"
 #include "core/scene/scene.h"
@@ -48,6 +49,7 @@ bool renderPass(Scene& scene, Integrator& integrator, Film& film, Sampler& proto
                 uint32_t pass) {
   integrator.beginPass(scene, pass, prototype);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+    setRenderFloatMode();  // a thread that joined before render() began (float_mode.h); one ldmxcsr a range
     Sampler& sampler = *samplers.local();
     for (size_t ti = range.begin(); ti != range.end(); ++ti) {
       Tile& tile = tiles[ti];
@@ -86,6 +88,7 @@ RenderResult render(Scene& scene, const RenderOptions& options) {
   const uint64_t spp = uint64_t(prototype.sampleCount());
   const bool unlimited = options.timeLimit > 0.0 && !options.stopAtSampleCount;
 
+  const RenderFloatMode floatMode;
   film.clear();
   std::vector<Tile> tiles = makeTiles(film);
   PassFilm passFilm(film, tiles);

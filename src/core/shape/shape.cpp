@@ -2,6 +2,8 @@
 #include "core/bsdf/bsdf.h"
 #include "core/emitter/emitter.h"
 #include "core/math/warp.h"
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <sstream>
 
 namespace lp {
@@ -75,6 +77,10 @@ MeshShape::MeshShape(const Properties& props, TriangleMesh m, const std::string&
     areas[i] = 0.5f * glm::length(glm::cross(toWorld.vector(b - a), toWorld.vector(c - a)));
   }
   triangleAreas_.build(areas);
+  frames_.resize(mesh_.triangleCount());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, frames_.size(), 4096), [&](const auto& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) frames_[i] = frameOf(i);
+  });
   area_ = float(triangleAreas_.total());
   // A file without a triangle of positive area was reported by its loader and is skipped
   // (empty()); triangles whose area is lost only here came from a degenerate toWorld.
@@ -91,34 +97,46 @@ void MeshShape::bounds(Point3& lo, Point3& hi) const {
   }
 }
 
-void MeshShape::fillInteraction(const Ray& ray, float t, uint32_t prim, const Point2& b, SurfaceInteraction& si) const {
-  const uint32_t i0 = mesh_.indices[3 * prim], i1 = mesh_.indices[3 * prim + 1], i2 = mesh_.indices[3 * prim + 2];
+MeshShape::TriangleFrame MeshShape::frameOf(size_t triangle) const {
+  const uint32_t i0 = mesh_.indices[3 * triangle], i1 = mesh_.indices[3 * triangle + 1], i2 = mesh_.indices[3 * triangle + 2];
   const Point3 &p0 = mesh_.positions[i0], &p1 = mesh_.positions[i1], &p2 = mesh_.positions[i2];
-  const float b1 = b.x, b2 = b.y, b0 = 1.f - b1 - b2;
-  si.t = t;
-  si.shape = this;
-  si.primIndex = prim;
-  // Barycentric interpolation is more accurate on the surface than o + t d.
-  si.p = b0 * p0 + b1 * p1 + b2 * p2;
   const Vec3 e1 = p1 - p0, e2 = p2 - p0;
-  Normal3 ng = glm::normalize(glm::cross(e1, e2));
+  TriangleFrame f;
+  f.ng = glm::normalize(glm::cross(e1, e2));
   Point2 uv0(0, 0), uv1(1, 0), uv2(1, 1);
   if (!mesh_.uvs.empty()) {
     uv0 = mesh_.uvs[i0];
     uv1 = mesh_.uvs[i1];
     uv2 = mesh_.uvs[i2];
   }
-  si.uv = b0 * uv0 + b1 * uv1 + b2 * uv2;
   // Tangents from the uv parameterisation (PBRT 3rd ed., 3.6.2); a fallback basis when degenerate.
   const Vec2 duv1 = uv1 - uv0, duv2 = uv2 - uv0;
   const float det = duv1.x * duv2.y - duv1.y * duv2.x;
   if (std::abs(det) > 1e-12f) {
     const float inv = 1.f / det;
-    si.dpdu = (duv2.y * e1 - duv1.y * e2) * inv;
-    si.dpdv = (-duv2.x * e1 + duv1.x * e2) * inv;
+    f.dpdu = (duv2.y * e1 - duv1.y * e2) * inv;
+    f.dpdv = (-duv2.x * e1 + duv1.x * e2) * inv;
   } else {
-    coordinateSystem(ng, si.dpdu, si.dpdv);
+    coordinateSystem(f.ng, f.dpdu, f.dpdv);
   }
+  return f;
+}
+
+void MeshShape::fillInteraction(const Ray& ray, float t, uint32_t prim, const Point2& b, SurfaceInteraction& si) const {
+  const uint32_t i0 = mesh_.indices[3 * prim], i1 = mesh_.indices[3 * prim + 1], i2 = mesh_.indices[3 * prim + 2];
+  const Point3 &p0 = mesh_.positions[i0], &p1 = mesh_.positions[i1], &p2 = mesh_.positions[i2];
+  const TriangleFrame& frame = frames_[prim];
+  const float b1 = b.x, b2 = b.y, b0 = 1.f - b1 - b2;
+  si.t = t;
+  si.shape = this;
+  si.primIndex = prim;
+  // Barycentric interpolation is more accurate on the surface than o + t d.
+  si.p = b0 * p0 + b1 * p1 + b2 * p2;
+  Normal3 ng = frame.ng;
+  if (!mesh_.uvs.empty()) si.uv = b0 * mesh_.uvs[i0] + b1 * mesh_.uvs[i1] + b2 * mesh_.uvs[i2];
+  else si.uv = b0 * Point2(0, 0) + b1 * Point2(1, 0) + b2 * Point2(1, 1);
+  si.dpdu = frame.dpdu;
+  si.dpdv = frame.dpdv;
   Normal3 ns = ng;
   if (!mesh_.normals.empty()) {
     ns = b0 * mesh_.normals[i0] + b1 * mesh_.normals[i1] + b2 * mesh_.normals[i2];
@@ -153,7 +171,7 @@ void MeshShape::samplePosition(const Point2& u, PositionSample& ps) const {
   ps.b = Point2(w.y, 1.f - w.x - w.y);
   const float b1 = ps.b.x, b2 = ps.b.y, b0 = 1.f - b1 - b2;
   ps.p = b0 * p0 + b1 * p1 + b2 * p2;  // the same expression as fillInteraction()'s
-  ps.n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+  ps.n = frames_[tri].ng;  // fillInteraction()'s ng
   if (flipNormals_) ps.n = -ps.n;
   ps.pdf = 1.f / area_;
 }

@@ -99,7 +99,17 @@ class MeshShape : public Shape {
   std::string toString() const override;
 
  private:
+  // What a hit needs of its triangle that does not depend on where in it the hit lies, computed
+  // once at load instead of at every hit (fillInteraction was the costliest function of the
+  // path tracer's profile; docs/performance.md). 36 bytes a triangle.
+  struct TriangleFrame {
+    Normal3 ng{0.f};          // unit geometric normal of the winding, before flipNormals
+    Vec3 dpdu{0.f}, dpdv{0.f};  // tangents from the uv parameterisation (or a basis around ng)
+  };
+  TriangleFrame frameOf(size_t triangle) const;
+
   TriangleMesh mesh_;
+  std::vector<TriangleFrame> frames_;
   std::string typeName_;
   bool flipNormals_ = false;
   float area_ = 0.f;
