@@ -75,7 +75,11 @@ Accel::Accel(const std::vector<std::shared_ptr<Shape>>& shapes) : impl_(std::mak
   if (!impl_->device) throw std::runtime_error("cannot create the Embree device");
   rtcSetDeviceErrorFunction(impl_->device, embreeError, nullptr);
   impl_->scene = rtcNewScene(impl_->device);
-  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+  // Medium (Embree's default: no spatial splits) builds in half the time of high (0.10 s
+  // instead of 0.21 s on veach-ajar, 0.11 s instead of 0.27 s on living-room-2), and rendered
+  // as fast: bdpt render time medium / high, medians of 6 pairs in turn, 0.96 veach-ajar,
+  // 1.005 living-room-2, 0.98 dining-room (docs/performance.md).
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
   for (size_t i = 0; i < shapes.size(); ++i) {
     const Shape* shape = shapes[i].get();
     RTCGeometry geom;

@@ -1,4 +1,5 @@
 #include "core/scene/builder.h"
+#include "core/file_cache.h"
 #include "core/interrupt.h"
 #include "core/log.h"
 #include "core/plugin/plugin.h"
@@ -221,6 +222,7 @@ std::vector<LoadError> missingPlugins(const XmlNode& root) {
 std::shared_ptr<Scene> buildScene(const XmlNodePtr& root, BuildReport* report) {
   if (root->kind != ObjectKind::Scene) throw LoadError(root->location, "the root element must be <scene>");
   const auto start = std::chrono::steady_clock::now();
+  const FileCacheScope cacheWhileBuilding;
   Builder builder;
   const bool parallel = builder.prebuild(root);
   auto scene = std::dynamic_pointer_cast<Scene>(builder.instantiate(root));

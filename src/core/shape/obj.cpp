@@ -3,6 +3,7 @@
 #include "core/interrupt.h"
 #include "core/log.h"
 #include "core/plugin/builtin.h"
+#include "core/file_cache.h"
 #include "core/shape/mesh_util.h"
 #include "core/xml/paths.h"
 #include <tiny_obj_loader.h>
@@ -94,14 +95,14 @@ std::string indexError(const char* what, int index, size_t available) {
          std::to_string(available);
 }
 
-TriangleMesh loadObj(const Properties& props) {
-  const std::string path = resolvePath(props, "filename");
-  const bool flipTexCoords = props.getBool("flipTexCoords", true);
-  // Accepted for old scenes: every group is merged into one shape, and materials come from the
-  // scene, so these change nothing here.
-  props.markRead("collapse");
-  props.markRead("loadMaterials");
+// What the file alone decides (with flipTexCoords): the same for every shape that names it.
+struct ParsedObj {
+  TriangleMesh mesh;
+  std::vector<uint32_t> positionIds;  // the file's v index of each mesh vertex
+  bool someFacesWithoutNormals = false;  // some, not all, corners had normals: they were dropped
+};
 
+ParsedObj parseObj(const Properties& props, const std::string& path, bool flipTexCoords) {
   const std::string text = readMeshFile(props, path);
   checkVertexLines(props, path, text);
   // tinyobjloader reads from a stream: one over the text already in memory, not a copy of it,
@@ -134,8 +135,9 @@ TriangleMesh loadObj(const Properties& props) {
 
   const size_t positionCount = attrib.vertices.size() / 3, normalCount = attrib.normals.size() / 3,
                uvCount = attrib.texcoords.size() / 2;
-  TriangleMesh mesh;
-  std::vector<uint32_t> positionIds;  // the file's v index of each mesh vertex
+  ParsedObj parsed;
+  TriangleMesh& mesh = parsed.mesh;
+  std::vector<uint32_t>& positionIds = parsed.positionIds;
   std::unordered_map<CornerKey, uint32_t, CornerKeyHash> vertexOf;
   bool anyUV = false;
   size_t cornersWithNormal = 0, cornerCount = 0;
@@ -195,12 +197,28 @@ TriangleMesh loadObj(const Properties& props) {
   }
   if (!anyUV) mesh.uvs.clear();
   if (cornersWithNormal < cornerCount) {
-    if (cornersWithNormal > 0)
-      logWarning(props.location("filename"), path + ": only some faces have vertex normals; generating all of them instead");
+    parsed.someFacesWithoutNormals = cornersWithNormal > 0;
     mesh.normals.clear();
   }
   if (mesh.indices.empty()) failMeshFile(props, path, "the file contains no faces");
-  finishMeshFromFile(props, path, mesh, std::move(positionIds));
+  return parsed;
+}
+
+TriangleMesh loadObj(const Properties& props) {
+  const std::string path = resolvePath(props, "filename");
+  const bool flipTexCoords = props.getBool("flipTexCoords", true);
+  // Accepted for old scenes: every group is merged into one shape, and materials come from the
+  // scene, so these change nothing here.
+  props.markRead("collapse");
+  props.markRead("loadMaterials");
+  // One parse per file and flipTexCoords while the scene builds (file_cache.h); the rest
+  // depends on this shape's own settings (faceNormals, maxSmoothAngle, toWorld).
+  const auto parsed = cachedLoad<ParsedObj>(std::string("obj\n") + (flipTexCoords ? "flip\n" : "keep\n") + path,
+                                            [&] { return parseObj(props, path, flipTexCoords); });
+  if (parsed->someFacesWithoutNormals)
+    logWarning(props.location("filename"), path + ": only some faces have vertex normals; generating all of them instead");
+  TriangleMesh mesh = parsed->mesh;
+  finishMeshFromFile(props, path, mesh, parsed->positionIds);
   return mesh;
 }
 

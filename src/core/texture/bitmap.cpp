@@ -1,12 +1,14 @@
 // `bitmap`: an image file as a texture (Mitsuba 0.6's bitmap plugin).
 #include "core/image/image.h"
 #include "core/plugin/builtin.h"
+#include "core/file_cache.h"
 #include "core/texture/bitmap_texels.h"
 #include "core/texture/bitmap_uv.h"
 #include "core/texture/texture.h"
 #include "core/xml/paths.h"
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <sstream>
 
 namespace lp {
@@ -33,22 +35,16 @@ class BitmapTexture final : public Texture {
  public:
   explicit BitmapTexture(const Properties& props) {
     filename_ = resolvePath(props, "filename");
-    const SourceLocation& where = props.location("filename");
-    Image image = readSceneImage(filename_, where);
-    if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4)
-      throw LoadError(where, "\"" + filename_ + "\" has " + std::to_string(image.channels) +
-                                 " channels; a bitmap texture needs 1 to 4");
-
     gamma_ = props.getFloat("gamma", 0.f);
     if (!(gamma_ == 0.f || gamma_ == -1.f || gamma_ > 0.f))
       props.fail("gamma", "\"gamma\" must be positive, or -1 for sRGB (got " + std::to_string(gamma_) + ")");
-    linearizeImage(image, gamma_);
-
     channel_ = lowerCase(props.getString("channel", ""));
-    if (!channel_.empty()) image = extractChannel(image, props);
-    monochrome_ = image.channels < 3;
-    // A grey+alpha image without a channel choice is used as grey; RGBA as RGB.
-    grid_ = TexelGrid(std::move(image));
+    // One decode per file, gamma and channel while the scene builds (file_cache.h): textures
+    // that name the same file share its texels (living-room-2 names Frame.jpg four times).
+    char gammaKey[32];
+    std::snprintf(gammaKey, sizeof gammaKey, "%a", double(gamma_));
+    texels_ = cachedLoad<Texels>(std::string("bitmap\n") + gammaKey + "\n" + channel_ + "\n" + filename_,
+                                 [&] { return decode(props); });
 
     const std::string filter = lowerCase(props.getString("filterType", "ewa"));
     if (filter == "ewa" || filter == "trilinear" || filter == "bilinear") filter_ = Filter::Bilinear;
@@ -63,30 +59,27 @@ class BitmapTexture final : public Texture {
     wrapV_ = readWrapMode(props, "wrapModeV", props.getString("wrapModeV", both), "wrapMode");
     uv_ = UvTransform::fromProperties(props);
 
-    const std::vector<float> means = grid_.channelMeans(), maxima = grid_.channelMaxima();
-    mean_ = monochrome_ ? Spectrum(means[0]) : Spectrum(means[0], means[1], means[2]);
-    maximum_ = monochrome_ ? maxima[0] : std::max(maxima[0], std::max(maxima[1], maxima[2]));
   }
 
   Spectrum eval(const SurfaceInteraction& si) const override {
     float texel[4];
     lookup(uv_.apply(si.uv), texel);
-    return monochrome_ ? Spectrum(texel[0]) : Spectrum(texel[0], texel[1], texel[2]);
+    return texels_->monochrome ? Spectrum(texel[0]) : Spectrum(texel[0], texel[1], texel[2]);
   }
 
   float evalFloat(const SurfaceInteraction& si) const override {
     float texel[4];
     lookup(uv_.apply(si.uv), texel);
-    return monochrome_ ? texel[0] : (texel[0] + texel[1] + texel[2]) / 3.f;
+    return texels_->monochrome ? texel[0] : (texel[0] + texel[1] + texel[2]) / 3.f;
   }
 
-  Spectrum mean() const override { return mean_; }
-  float maximum() const override { return maximum_; }
+  Spectrum mean() const override { return texels_->mean; }
+  float maximum() const override { return texels_->maximum; }
 
   std::string toString() const override {
     std::ostringstream os;
-    os << "bitmap[filename=\"" << filename_ << "\", " << grid_.width() << "x" << grid_.height() << "x"
-       << grid_.channels() << ", gamma=" << (gamma_ == 0.f ? std::string("auto") : std::to_string(gamma_))
+    os << "bitmap[filename=\"" << filename_ << "\", " << texels_->grid.width() << "x" << texels_->grid.height() << "x"
+       << texels_->grid.channels() << ", gamma=" << (gamma_ == 0.f ? std::string("auto") : std::to_string(gamma_))
        << ", filterType=" << filterName_ << (filter_ == Filter::Bilinear ? " (bilinear, full resolution)" : "")
        << ", wrapModeU=" << wrapModeName(wrapU_) << ", wrapModeV=" << wrapModeName(wrapV_) << ", " << uv_.toString();
     if (!channel_.empty()) os << ", channel=" << channel_;
@@ -95,9 +88,35 @@ class BitmapTexture final : public Texture {
   }
 
  private:
+  // The file's texels as the texture reads them (linear, the chosen channel) and their statistics.
+  struct Texels {
+    TexelGrid grid;
+    bool monochrome = false;
+    Spectrum mean{0.f};
+    float maximum = 0.f;
+  };
+
+  Texels decode(const Properties& props) const {
+    const SourceLocation& where = props.location("filename");
+    Image image = readSceneImage(filename_, where);
+    if (image.width <= 0 || image.height <= 0 || image.channels < 1 || image.channels > 4)
+      throw LoadError(where, "\"" + filename_ + "\" has " + std::to_string(image.channels) +
+                                 " channels; a bitmap texture needs 1 to 4");
+    linearizeImage(image, gamma_);
+    if (!channel_.empty()) image = extractChannel(image, props);
+    Texels t;
+    t.monochrome = image.channels < 3;
+    // A grey+alpha image without a channel choice is used as grey; RGBA as RGB.
+    t.grid = TexelGrid(std::move(image));
+    const std::vector<float> means = t.grid.channelMeans(), maxima = t.grid.channelMaxima();
+    t.mean = t.monochrome ? Spectrum(means[0]) : Spectrum(means[0], means[1], means[2]);
+    t.maximum = t.monochrome ? maxima[0] : std::max(maxima[0], std::max(maxima[1], maxima[2]));
+    return t;
+  }
+
   void lookup(const Point2& uv, float* texel) const {
-    if (filter_ == Filter::Nearest) grid_.nearest(uv, wrapU_, wrapV_, texel);
-    else grid_.bilinear(uv, wrapU_, wrapV_, texel);
+    if (filter_ == Filter::Nearest) texels_->grid.nearest(uv, wrapU_, wrapV_, texel);
+    else texels_->grid.bilinear(uv, wrapU_, wrapV_, texel);
   }
 
   Image extractChannel(const Image& image, const Properties& props) const {
@@ -129,13 +148,10 @@ class BitmapTexture final : public Texture {
 
   std::string filename_, channel_, filterName_;
   float gamma_ = 0.f;
-  bool monochrome_ = false;
-  TexelGrid grid_;
+  std::shared_ptr<const Texels> texels_;
   Filter filter_ = Filter::Bilinear;
   WrapMode wrapU_ = WrapMode::Repeat, wrapV_ = WrapMode::Repeat;
   UvTransform uv_;
-  Spectrum mean_{0.f};
-  float maximum_ = 0.f;
 };
 
 }  // namespace

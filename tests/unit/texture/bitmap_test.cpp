@@ -1,5 +1,6 @@
 // bitmap: texel lookups, orientation, wrap modes, gamma, uv transform, channels, errors.
 #include "texture_helpers.h"
+#include "core/file_cache.h"
 
 using namespace lp;
 using namespace lptest;
@@ -220,3 +221,23 @@ TEST(Bitmap, BadParametersAreLoadErrors) {
 }
 
 }  // namespace
+
+// While a scene builds, bitmaps that name one file share its decode (core/file_cache.h) only
+// when gamma and channel agree too. Broken variant rejected: gamma or channel left out of the
+// cache key (the second texture then shows the first one's values).
+TEST(Bitmap, TexturesOfOneFileShareTheDecodeOnlyWithTheSameGammaAndChannel) {
+  const std::string path = writeBytesPNG(false);
+  const FileCacheScope building;
+  Properties srgb = bitmapProps(path);
+  Properties linear = bitmapProps(path);
+  linear.setFloat("gamma", 1.f);
+  Properties green = bitmapProps(path);
+  green.setString("channel", "g");
+  const auto a = makeTexture("bitmap", srgb), b = makeTexture("bitmap", linear), c = makeTexture("bitmap", green),
+             d = makeTexture("bitmap", bitmapProps(path));
+  EXPECT_NEAR(a->eval(at(0.5f, 0.5f)).x, 0.2158605f, 1e-6f);  // sRGB-decoded 128/255
+  EXPECT_FLOAT_EQ(b->eval(at(0.5f, 0.5f)).x, 128.f / 255.f);   // as stored
+  EXPECT_NEAR(c->eval(at(0.5f, 0.5f)).x, 0.0512695f, 1e-6f);  // the green channel, grey
+  EXPECT_TRUE(c->mean().x == c->mean().z);
+  EXPECT_EQ(d->eval(at(0.5f, 0.5f)).x, a->eval(at(0.5f, 0.5f)).x);
+}
