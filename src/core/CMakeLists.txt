@@ -10,3 +10,7 @@ target_link_libraries(lightpath-core
   PUBLIC TBB::tbb
   PRIVATE embree OpenEXR::OpenEXR pugixml::pugixml ZLIB::ZLIB tinyobjloader::tinyobjloader JPEG::JPEG ${CMAKE_DL_LIBS})
 target_compile_definitions(lightpath-core PRIVATE LIGHTPATH_DEFAULT_PLUGIN_DIR="${LIGHTPATH_PLUGIN_DIR}")
+set_target_properties(lightpath-core PROPERTIES INTERPROCEDURAL_OPTIMIZATION ${LIGHTPATH_IPO})
+if(LIGHTPATH_IPO AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(lightpath-core PRIVATE -fno-semantic-interposition)
+endif()
