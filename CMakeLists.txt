@@ -7,7 +7,10 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+# -O3 rather than -O2: 0-3% less CPU (bdpt Cornell box 0.997, path 0.974, bdpt veach-ajar 0.968,
+# medians of 7 pairs in turn), the same images bit for bit. No -march=native by default: 2-4%
+# more, but images would then depend on the building machine (FMA contraction).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # The sanitizer build of CI (tools/run-tests.sh): AddressSanitizer and UndefinedBehaviorSanitizer
