@@ -18,16 +18,17 @@ namespace detail {
 Value cachedLoadErased(const std::string& key, const std::function<Value()>& load) {
   std::promise<Value> promise;
   std::shared_future<Value> pending;
+  bool caching = true;
   {
     std::lock_guard<std::mutex> lock(cacheMutex);
-    if (scopes == 0) return load();
-    auto it = cache.find(key);
-    if (it != cache.end()) {
-      pending = it->second;
-    } else {
-      cache.emplace(key, promise.get_future().share());
+    caching = scopes > 0;
+    if (caching) {
+      auto it = cache.find(key);
+      if (it != cache.end()) pending = it->second;
+      else cache.emplace(key, promise.get_future().share());
     }
   }
+  if (!caching) return load();
   if (pending.valid()) {
     Value v = pending.get();
     return v ? v : load();

@@ -19,7 +19,8 @@ std::shared_ptr<const void> cachedLoadErased(const std::string& key,
 // load() the first time. An object asking for a key another thread is loading waits for it;
 // load() runs in an isolated tbb region, so its own parallel work never makes its thread take
 // on a waiting object's task. A load that throws is not kept: everyone then loads for
-// themselves, so each reports its own error at its own place in the scene.
+// themselves, so each reports its own error at its own place in the scene. load() must not log
+// warnings: a cache hit would skip them (the OBJ loader returns what to warn about instead).
 template <class T, class Load>
 std::shared_ptr<const T> cachedLoad(const std::string& key, Load&& load) {
   return std::static_pointer_cast<const T>(detail::cachedLoadErased(

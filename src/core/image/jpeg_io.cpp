@@ -8,6 +8,8 @@
 #include <csetjmp>
 #include <cstdio>
 #include <jpeglib.h>
+#include <jerror.h>
+#include <new>
 
 namespace lp::image_io {
 
@@ -27,16 +29,33 @@ struct ErrorManager {
   std::longjmp(manager->jump, 1);
 }
 
-// Warnings (level -1) are about corrupt data that libjpeg would otherwise decode into a wrong
-// image without saying so: they end the decode as errors do. Trace messages are ignored.
+// Warnings (level -1) about damaged entropy-coded data, which libjpeg would go on to decode into
+// a partly wrong image without saying so, end the decode as errors do. The other warnings (an
+// unknown JFIF version, an Adobe transform code, a bad ICC profile) leave the pixels as the
+// file means them and are ignored, as are trace messages.
 void onMessage(j_common_ptr info, int level) {
-  if (level < 0) onError(info);
+  if (level >= 0) return;
+  switch (info->err->msg_code) {
+    case JWRN_EXTRANEOUS_DATA:   // bytes in the scan that no marker accounts for
+    case JWRN_HIT_MARKER:        // the scan ended early
+    case JWRN_JPEG_EOF:          // the file ended early
+    case JWRN_HUFF_BAD_CODE:     // an invalid Huffman code
+    case JWRN_ARITH_BAD_CODE:    // an invalid arithmetic code
+    case JWRN_MUST_RESYNC:       // a lost restart marker
+    case JWRN_NOT_SEQUENTIAL:    // restart markers out of order
+    case JWRN_BOGUS_PROGRESSION: // a progressive scan out of sequence
+    case JWRN_TOO_MUCH_DATA:     // more scan data than the image holds
+      onError(info);
+    default:
+      return;
+  }
 }
 
 enum class Outcome { Decoded, Unsupported, Failed };
 
 // Decodes into `pixels` (8-bit samples, `channels` per texel). Only plain data lives in this
-// frame, because a longjmp skips destructors; `pixels` is the caller's.
+// frame, because a longjmp skips destructors; `pixels` is the caller's. `message` gets the
+// reason of a failure.
 Outcome decode(const uint8_t* data, size_t size, std::vector<uint8_t>& pixels, int& width, int& height, int& channels,
                char* message) {
   jpeg_decompress_struct cinfo;
@@ -62,7 +81,20 @@ Outcome decode(const uint8_t* data, size_t size, std::vector<uint8_t>& pixels, i
   height = int(cinfo.output_height);
   channels = int(cinfo.output_components);
   const size_t row = size_t(width) * size_t(channels);
-  pixels.resize(row * size_t(height));
+  // The header alone claims the size: the limit stb_image applied before (2^31 - 1 bytes of
+  // samples), so a small hostile file cannot ask for gigabytes.
+  if (row * size_t(height) > size_t(0x7fffffff)) {
+    std::snprintf(message, JMSG_LENGTH_MAX, "the image is too large (%d x %d x %d)", width, height, channels);
+    jpeg_destroy_decompress(&cinfo);
+    return Outcome::Failed;
+  }
+  try {
+    pixels.resize(row * size_t(height));
+  } catch (const std::bad_alloc&) {
+    std::snprintf(message, JMSG_LENGTH_MAX, "not enough memory for %d x %d x %d samples", width, height, channels);
+    jpeg_destroy_decompress(&cinfo);
+    return Outcome::Failed;
+  }
   while (cinfo.output_scanline < cinfo.output_height) {
     JSAMPROW rows[1] = {pixels.data() + row * cinfo.output_scanline};
     jpeg_read_scanlines(&cinfo, rows, 1);

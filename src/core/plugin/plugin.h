@@ -37,7 +37,8 @@ class PluginRegistry {
 
   // Creates an object; loads the plugin library first when needed. Throws LoadError (at the
   // object's location) for an unknown name, listing the available ones. Safe to call from
-  // several threads at once (the parallel scene build does); the other members are not.
+  // several threads at once for names that exist (the parallel scene build checks them first);
+  // the error path for an unknown name and the other members are not.
   ObjectPtr create(ObjectKind kind, const std::string& name, const Properties& props);
   bool exists(ObjectKind kind, const std::string& name);
   // All names of a kind: built-ins plus the <name>.so files in the plugin directories.

@@ -1,6 +1,6 @@
 #include "core/render/renderer.h"
 #include "core/error.h"
-#include "core/render/float_mode.h"
+#include "core/float_mode.h"
 #include "core/render/pass_film.h"
 #include "core/render/progress.h"
 #include "core/scene/scene.h"

@@ -1,5 +1,6 @@
 #include "core/scene/builder.h"
 #include "core/file_cache.h"
+#include "core/float_mode.h"
 #include "core/interrupt.h"
 #include "core/log.h"
 #include "core/plugin/plugin.h"
@@ -135,11 +136,14 @@ class Builder {
       if (cycle) return false;
     }
     auto& registry = PluginRegistry::instance();
-    for (size_t i = 0; i < jobs.size(); ++i) {
-      if (jobs[i].node->kind == ObjectKind::Scene || !registry.exists(jobs[i].node->kind, jobs[i].node->type))
-        return false;
-      for (size_t c : jobs[i].children) jobs[c].parents.push_back(i);
+    try {
+      for (const Job& job : jobs)
+        if (job.node->kind == ObjectKind::Scene || !registry.exists(job.node->kind, job.node->type)) return false;
+    } catch (...) {
+      return false;  // a library that fails to load: reported by the sequential build, in file order
     }
+    for (size_t i = 0; i < jobs.size(); ++i)
+      for (size_t c : jobs[i].children) jobs[c].parents.push_back(i);
     for (Job& job : jobs) {
       // A shape tells its emitter which shape it is (Shape::setEmitter): one emitter shared by
       // two shapes is an error that only the sequential build reports reliably.
@@ -222,9 +226,14 @@ std::vector<LoadError> missingPlugins(const XmlNode& root) {
 std::shared_ptr<Scene> buildScene(const XmlNodePtr& root, BuildReport* report) {
   if (root->kind != ObjectKind::Scene) throw LoadError(root->location, "the root element must be <scene>");
   const auto start = std::chrono::steady_clock::now();
-  const FileCacheScope cacheWhileBuilding;
+  const RenderFloatMode floatMode;  // the objects computed in the mode they are rendered in
   Builder builder;
-  const bool parallel = builder.prebuild(root);
+  bool parallel = false;
+  {
+    // Parsed files are dropped before the scene builds its acceleration structure.
+    const FileCacheScope cacheWhileBuilding;
+    parallel = builder.prebuild(root);
+  }
   auto scene = std::dynamic_pointer_cast<Scene>(builder.instantiate(root));
   if (report) {
     report->parallel = parallel;

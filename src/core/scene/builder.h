@@ -14,7 +14,8 @@ namespace lp {
 struct BuildReport {
   double seconds = 0.0;   // wall time of the whole build, the scene's acceleration structure included
   bool parallel = false;  // the objects were built in parallel (false: one after another, as
-                          // after any error, a reference cycle or -w; see Builder::prebuild)
+                          // after any error or warning under -w, a reference cycle, an unknown
+                          // plugin or an emitter shared by shapes; see Builder::prebuild)
 };
 
 // Builds the scene the tree describes, as it is: nothing is added, so a scene that names no

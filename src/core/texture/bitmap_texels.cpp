@@ -1,7 +1,6 @@
 #include "core/texture/bitmap_texels.h"
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 #include <cmath>
 
 namespace lp {
@@ -135,26 +134,15 @@ void TexelGrid::nearest(const Point2& uv, WrapMode wrapU, WrapMode wrapV, float*
 
 std::vector<float> TexelGrid::channelMeans() const {
   const int c = image_.channels;
-  // Sums of fixed blocks of texels added in a fixed tree (parallel_deterministic_reduce), so
-  // the rounding, and the mean, is the same for every thread count.
-  struct Sums {
-    double s[4] = {0.0, 0.0, 0.0, 0.0};
-  };
-  const float* texels = image_.pixels.data();
-  const Sums sums = tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<size_t>(0, image_.pixels.size() / size_t(c), 65536), Sums{},
-      [&](const tbb::blocked_range<size_t>& r, Sums acc) {
-        for (size_t t = r.begin(); t != r.end(); ++t)
-          for (int k = 0; k < c && k < 4; ++k) acc.s[k] += texels[t * size_t(c) + size_t(k)];
-        return acc;
-      },
-      [](Sums a, const Sums& b) {
-        for (int k = 0; k < 4; ++k) a.s[k] += b.s[k];
-        return a;
-      });
+  // Texel by texel in order, one running sum per channel in registers: the order of the
+  // additions, and so the mean to the last bit, is that of every earlier version.
+  double sums[4] = {0.0, 0.0, 0.0, 0.0};
+  const float* p = image_.pixels.data();
+  for (size_t t = 0, n = image_.pixels.size() / size_t(c); t < n; ++t, p += c)
+    for (int k = 0; k < c && k < 4; ++k) sums[k] += p[k];
   const double n = double(image_.width) * double(image_.height);
   std::vector<float> means(c, 0.f);
-  for (int k = 0; k < c; ++k) means[k] = n > 0 ? float(sums.s[k] / n) : 0.f;
+  for (int k = 0; k < c; ++k) means[k] = n > 0 ? float(sums[k] / n) : 0.f;
   return means;
 }
 

@@ -1,17 +1,20 @@
 // JPEG textures are decoded by libjpeg-turbo (jpeg_io.cpp). Checked against stb_image, an
 // independent decoder, on every JPEG of the shared scenes (baseline and progressive, photos
 // and drawings); a true one-component file; corrupt entropy data refused instead of decoded
-// into a wrong texture.
+// into a wrong texture, a warning about the header alone not; a header claiming gigabytes
+// refused before anything is allocated.
 //
 // Broken variants rejected: the 8-bit samples scaled by 1/256 instead of 1/255 (a texel of
 // code value v is then v / 256 apart: a mean of 0.1 is passed by any file averaging above 26,
 // and the k / 255 check of the grey test fails); R and B swapped (tens of code values at the
-// worst texel of any coloured photo); libjpeg's warnings ignored (the corrupt file decodes).
+// worst texel of any coloured photo); libjpeg's warnings ignored (the corrupt file decodes);
+// every warning fatal (the JFIF 2 file is refused).
 #include "common/paths.h"
 #include "core/error.h"
 #include "core/image/image.h"
 #include "test_images.h"
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <jpeglib.h>
@@ -131,4 +134,48 @@ TEST(JpegDecoder, CorruptEntropyDataIsALoadError) {
     EXPECT_NE(std::string(e.what()).find("b.jpg"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("Corrupt JPEG data"), std::string::npos) << e.what();
   }
+}
+
+TEST(JpegDecoder, AHeaderClaimingGigabytesIsRefusedBeforeAllocating) {
+  // A 16 x 16 file whose frame header claims 65500 x 65500 (12.9 GB of samples): refused at
+  // the header with the size, as stb_image refused it, not a 51 GB float image attempted.
+  ScratchDir dir;
+  std::vector<uint8_t> rgb(16 * 16 * 3, 90);
+  ASSERT_TRUE(stbi_write_jpg(dir.file("a.jpg").c_str(), 16, 16, 3, rgb.data(), 90));
+  std::vector<uint8_t> bytes = imagetest::fileBytes(dir.file("a.jpg"));
+  size_t sof = 0;
+  for (size_t i = 2; i + 9 < bytes.size(); ++i)
+    if (bytes[i] == 0xFF && (bytes[i + 1] == 0xC0 || bytes[i + 1] == 0xC2)) {
+      sof = i;
+      break;
+    }
+  ASSERT_GT(sof, 0u);
+  for (size_t k : {sof + 5, sof + 7}) {  // height, then width, big-endian
+    bytes[k] = 0xFF;
+    bytes[k + 1] = 0xDC;
+  }
+  imagetest::writeBytes(dir.file("huge.jpg"), bytes, bytes.size());
+  try {
+    (void)lp::readImage(dir.file("huge.jpg"));
+    ADD_FAILURE() << "decoded a JPEG that claims 65500 x 65500";
+  } catch (const lp::LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("too large (65500 x 65500 x 3)"), std::string::npos) << e.what();
+  }
+}
+
+TEST(JpegDecoder, AWarningAboutTheHeaderAloneStillDecodes) {
+  // JFIF version 2.1, which libjpeg does not know ("Warning: unknown JFIF revision number"):
+  // the pixels are as the file means them, so the file is read (as stb_image read it).
+  ScratchDir dir;
+  std::vector<uint8_t> rgb(16 * 16 * 3, 90);
+  ASSERT_TRUE(stbi_write_jpg(dir.file("a.jpg").c_str(), 16, 16, 3, rgb.data(), 90));
+  std::vector<uint8_t> bytes = imagetest::fileBytes(dir.file("a.jpg"));
+  const uint8_t jfif[] = {'J', 'F', 'I', 'F', 0};
+  auto at = std::search(bytes.begin(), bytes.end(), jfif, jfif + 5);
+  ASSERT_NE(at, bytes.end()) << "stb_image_write wrote no JFIF segment";
+  at[5] = 2;  // the major version
+  imagetest::writeBytes(dir.file("v2.jpg"), bytes, bytes.size());
+  const lp::Image image = lp::readImage(dir.file("v2.jpg"));
+  EXPECT_EQ(image.width, 16);
+  EXPECT_NEAR(image.pixels[0], 90.f / 255.f, 3.f / 255.f);
 }

@@ -1,4 +1,4 @@
-#include "core/render/float_mode.h"
+#include "core/float_mode.h"
 #include <pmmintrin.h>
 #include <tbb/task_scheduler_observer.h>
 #include <xmmintrin.h>
