@@ -10,20 +10,28 @@ void setRenderFloatMode() {
   _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
 }
 
-struct RenderFloatMode::Observer : tbb::task_scheduler_observer {
+namespace {
+
+// Sets the mode on every tbb thread that enters the arena. Made once and never destroyed:
+// tbb frees an observer's bookkeeping lazily, after the observer is gone, which a process
+// that ends first (a test, the fuzzer) reports as a leak.
+struct Observer : tbb::task_scheduler_observer {
   Observer() { observe(true); }
-  ~Observer() override { observe(false); }
   void on_scheduler_entry(bool) override { setRenderFloatMode(); }
 };
 
-RenderFloatMode::RenderFloatMode() : previous_(_mm_getcsr()) {
-  setRenderFloatMode();
-  observer_ = std::make_unique<Observer>();
+void observeOnce() {
+  static Observer* const observer = new Observer();
+  (void)observer;
 }
 
-RenderFloatMode::~RenderFloatMode() {
-  observer_.reset();
-  _mm_setcsr(previous_);
+}  // namespace
+
+RenderFloatMode::RenderFloatMode() : previous_(_mm_getcsr()) {
+  setRenderFloatMode();
+  observeOnce();
 }
+
+RenderFloatMode::~RenderFloatMode() { _mm_setcsr(previous_); }
 
 }  // namespace lp

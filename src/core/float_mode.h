@@ -7,12 +7,11 @@
 // same mode, so a scene and its image are the same for any thread count, also for the second
 // scene of a command line.
 #pragma once
-#include <memory>
 
 namespace lp {
 
-// Sets the mode on this thread and on every tbb thread that joins the arena while it lives;
-// restores this thread's mode at the end.
+// Sets the mode on this thread while it lives (restoring the thread's own at the end) and, from
+// the first one on, on every tbb thread that enters the arena, for the rest of the process.
 class RenderFloatMode {
  public:
   RenderFloatMode();
@@ -21,8 +20,6 @@ class RenderFloatMode {
   RenderFloatMode& operator=(const RenderFloatMode&) = delete;
 
  private:
-  struct Observer;
-  std::unique_ptr<Observer> observer_;
   unsigned previous_ = 0;
 };
 
