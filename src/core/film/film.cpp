@@ -1,6 +1,7 @@
 #include "core/film/film.h"
 #include "core/plugin/builtin.h"
 #include "core/plugin/plugin.h"
+#include <cassert>
 #include <cmath>
 #include <sstream>
 
@@ -30,6 +31,24 @@ void ImageBlock::add(const double* sums) {
     for (int c = 0; c < 4; ++c) v[c] += *sums++;
 }
 
+namespace {
+
+// A filter reaches at most 2 * 8 + 1 pixels along an axis (its radius is at most 8,
+// rfilter.cpp), one more or two where float rounding of raster -/+ radius crosses an integer.
+constexpr int MaxFootprint = 19;
+
+// The filter's values at the pixel centres first + 0.5 .. last + 0.5 relative to coordinate c,
+// computed once per axis and sample: a separable filter's 2D weight is their product, which
+// put() and spreadSplats() used to evaluate again for every pixel (20 and 64 exponentials a
+// sample for the default Gaussian instead of 8). The values are the same floats, so the sums
+// are the same bit for bit.
+void filterValues(const ReconstructionFilter& filter, int first, int last, float c, float* out) {
+  assert(last - first < MaxFootprint);
+  for (int i = first; i <= last; ++i) out[i - first] = filter.eval(float(i) + 0.5f - c);
+}
+
+}  // namespace
+
 void ImageBlock::put(const Point2& raster, const Spectrum& value) {
   const float r = filter_->radius();
   const int w = size_.x + 2 * border_, h = size_.y + 2 * border_;
@@ -39,11 +58,14 @@ void ImageBlock::put(const Point2& raster, const Spectrum& value) {
   const int x1 = std::min(int(std::floor(raster.x - 0.5f + r)), offset_.x + size_.x + border_ - 1);
   const int y0 = std::max(int(std::floor(raster.y - 0.5f - r)) + 1, offset_.y - border_);
   const int y1 = std::min(int(std::floor(raster.y - 0.5f + r)), offset_.y + size_.y + border_ - 1);
+  if (x1 < x0 || y1 < y0) return;
+  float wx[MaxFootprint], wy[MaxFootprint];
+  filterValues(*filter_, x0, x1, raster.x, wx);
+  filterValues(*filter_, y0, y1, raster.y, wy);
   for (int y = y0; y <= y1; ++y) {
-    const float wy = filter_->eval(float(y) + 0.5f - raster.y);
-    if (wy == 0.f) continue;
+    if (wy[y - y0] == 0.f) continue;
     for (int x = x0; x <= x1; ++x) {
-      const double weight = double(wy) * filter_->eval(float(x) + 0.5f - raster.x);
+      const double weight = double(wy[y - y0]) * wx[x - x0];
       if (weight == 0.0) continue;
       const int lx = x - offset_.x + border_, ly = y - offset_.y + border_;
       if (lx < 0 || ly < 0 || lx >= w || ly >= h) continue;
@@ -122,14 +144,17 @@ void Film::addLightImage(const double* lightImage) {
 
 void Film::spreadSplats(const SplatList& splats, double* lightImage) const {
   const float r = filter_->radius();
+  float wx[MaxFootprint], wy[MaxFootprint];
   for (const Splat& s : splats) {
     // Spread with the reconstruction filter, normalised so each splat keeps its energy.
     const int x0 = int(std::floor(s.raster.x - 0.5f - r)) + 1, x1 = int(std::floor(s.raster.x - 0.5f + r));
     const int y0 = int(std::floor(s.raster.y - 0.5f - r)) + 1, y1 = int(std::floor(s.raster.y - 0.5f + r));
+    if (x1 < x0 || y1 < y0) continue;
+    filterValues(*filter_, x0, x1, s.raster.x, wx);
+    filterValues(*filter_, y0, y1, s.raster.y, wy);
     double total = 0.0;
     for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x)
-        total += double(filter_->eval(float(y) + 0.5f - s.raster.y)) * filter_->eval(float(x) + 0.5f - s.raster.x);
+      for (int x = x0; x <= x1; ++x) total += double(wy[y - y0]) * wx[x - x0];
     if (!(total > 0.0)) continue;
     for (int y = y0; y <= y1; ++y) {
       const int cy = y - cropOffset_.y;
@@ -137,7 +162,7 @@ void Film::spreadSplats(const SplatList& splats, double* lightImage) const {
       for (int x = x0; x <= x1; ++x) {
         const int cx = x - cropOffset_.x;
         if (cx < 0 || cx >= cropSize_.x) continue;
-        const double w = double(filter_->eval(float(y) + 0.5f - s.raster.y)) * filter_->eval(float(x) + 0.5f - s.raster.x);
+        const double w = double(wy[y - y0]) * wx[x - x0];
         if (w == 0.0) continue;
         double* p = lightImage + (size_t(cy) * cropSize_.x + cx) * 3;
         for (int c = 0; c < 3; ++c) p[c] += double(s.value[c]) * (w / total);
