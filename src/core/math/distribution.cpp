@@ -17,6 +17,9 @@ void DiscreteDistribution::build(const std::vector<float>& weights) {
 }
 
 size_t DiscreteDistribution::sampleReuse(float& u) const {
+  // One entry (the choice among a scene's emitters when it has one): the search below would
+  // return 0 and leave u as it is ((u - 0) / 1 in double, rounded back to the same float).
+  if (pmf_.size() == 1) return 0;
   // First index whose cdf_[i+1] > u; entries with zero probability are never chosen.
   const double target = double(u);
   auto it = std::upper_bound(cdf_.begin() + 1, cdf_.end(), target);
