@@ -8,8 +8,17 @@
 namespace lp {
 namespace bidir {
 
-void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t,
-                  const Emitter* hitEmitter, MisPath& mis) {
+namespace {
+
+// The directions of a connection between surface ends, as prepareConnection() finds them.
+struct ConnectionDirections {
+  Vec3 dir, woL, woC;
+};
+
+// buildMisPath(); `known` holds the connection's directions when the caller has them (they are
+// the same floats this function would compute: sqrtf and sqrt in double rounded to float agree).
+void buildMisPathWith(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t,
+                      const Emitter* hitEmitter, const ConnectionDirections* known, MisPath& mis) {
   const int n = s + t;
   MisVertex* x = mis.vertices;
   mis.n = n;
@@ -36,8 +45,14 @@ void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVert
     const double dist2 = double(glm::dot(d, d));
     if (Lp && Cp && L.kind == VertexKind::Surface && C.kind == VertexKind::Surface && L.bsdf && C.bsdf &&
         dist2 > 0.0) {
-      const Vec3 dir = d / float(std::sqrt(dist2));
-      const Vec3 woL = L.si.toLocal(dir), woC = C.si.toLocal(-dir);
+      ConnectionDirections own;
+      if (!known) {
+        own.dir = d / float(std::sqrt(dist2));
+        own.woL = L.si.toLocal(own.dir);
+        own.woC = C.si.toLocal(-own.dir);
+      }
+      const ConnectionDirections& k = known ? *known : own;
+      const Vec3 &dir = k.dir, &woL = k.woL, &woC = k.woC;
       const double invDist2 = 1.0 / dist2;
       x[s].pdfLight = double(L.bsdf->pdf(L.si, L.si.wi, woL, TransportMode::Importance)) *
                       std::abs(double(glm::dot(C.ng(), dir))) * invDist2;
@@ -62,6 +77,20 @@ void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVert
   // the two-vertex path "sky seen directly" the strategy s = 1, t = 1 does not exist, and
   // marking the sensor end as unconnectable removes exactly that strategy (s = 2 is already out).
   if (n == 2 && first.atInfinity()) x[1].delta = true;
+}
+
+}  // namespace
+
+void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t,
+                  const Emitter* hitEmitter, MisPath& mis) {
+  buildMisPathWith(scene, y, s, z, t, hitEmitter, nullptr, mis);
+}
+
+void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t,
+                  const PendingConnection& connection, MisPath& mis) {
+  const ConnectionDirections known{connection.dir, connection.woL, connection.woC};
+  const bool surfaceEnds = y[s - 1].kind == VertexKind::Surface;  // woL is set for these only
+  buildMisPathWith(scene, y, s, z, t, nullptr, surfaceEnds ? &known : nullptr, mis);
 }
 
 Spectrum connectEmitterHit(const Scene& scene, const PathVertex* z, int t, const Emitter& emitter, MisPath& mis) {
@@ -155,6 +184,7 @@ bool prepareConnection(const PathVertex* y, int s, const PathVertex* z, int t, P
   const float dist2 = glm::dot(d, d);
   if (!(dist2 > 0.f)) return false;
   const Vec3 dir = d / std::sqrt(dist2);
+  out.dir = dir;
   Spectrum fL;
   float cosL;
   if (onEmitter) {
@@ -162,11 +192,13 @@ bool prepareConnection(const PathVertex* y, int s, const PathVertex* z, int t, P
     cosL = absDot(L.ng(), dir);
   } else {
     const Vec3 wo = L.si.toLocal(dir);
+    out.woL = wo;
     fL = L.bsdf->eval(L.si, L.si.wi, wo, TransportMode::Importance);
     cosL = std::abs(Frame::cosTheta(wo));
   }
   if (isBlack(fL)) return false;
   const Vec3 woC = C.si.toLocal(-dir);
+  out.woC = woC;
   const Spectrum fC = C.bsdf->eval(C.si, C.si.wi, woC, TransportMode::Radiance);
   if (isBlack(fC)) return false;
   out.value = L.beta * fL * fC * C.beta * (cosL * std::abs(Frame::cosTheta(woC)) / dist2);
@@ -179,7 +211,7 @@ Spectrum connectVertices(const Scene& scene, const PathVertex* y, int s, const P
   mis.n = 0;
   PendingConnection c;
   if (!prepareConnection(y, s, z, t, c) || scene.occluded(c.shadow)) return Spectrum(0.f);
-  buildMisPath(scene, y, s, z, t, nullptr, mis);
+  buildMisPath(scene, y, s, z, t, c, mis);
   return c.value;
 }
 

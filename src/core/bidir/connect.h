@@ -56,6 +56,9 @@ Spectrum connectVertices(const Scene& scene, const PathVertex* y, int s, const P
 struct PendingConnection {
   Spectrum value{0.f};
   Ray shadow;
+  // The unit direction from y_{s-1} to z_{t-1} and its local forms at the two ends (woL only
+  // when y_{s-1} is a surface), which buildMisPath would otherwise compute again.
+  Vec3 dir{0.f}, woL{0.f}, woC{0.f};
 };
 bool prepareConnection(const PathVertex* y, int s, const PathVertex* z, int t, PendingConnection& out);
 
@@ -66,6 +69,9 @@ bool prepareConnection(const PathVertex* y, int s, const PathVertex* z, int t, P
 // the emitter that z_{t-1} stands for.
 void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t,
                   const Emitter* hitEmitter, MisPath& mis);
+// The same for a connection that prepareConnection() made (s >= 1), from its directions.
+void buildMisPath(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t,
+                  const PendingConnection& connection, MisPath& mis);
 
 }  // namespace bidir
 }  // namespace lp

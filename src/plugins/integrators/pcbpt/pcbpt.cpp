@@ -221,7 +221,7 @@ class ProbabilisticConnections final : public Integrator {
         for (int i = 0, r = 0; i < n; ++i) {
           if (!draws[i].live || blocked[r++]) continue;
           const Draw& d = draws[i];
-          bidir::buildMisPath(scene, d.y, d.s, paths.z, t, nullptr, mis);
+          bidir::buildMisPath(scene, d.y, d.s, paths.z, t, d.c, mis);
           out.record(d.s, t, d.c.value * float(double(d.times) * norm / d.q), mis, raster, false);
         }
       }
