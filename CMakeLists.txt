@@ -8,10 +8,25 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # -O3 rather than -O2: 0-3% less CPU (bdpt Cornell box 0.997, path 0.974, bdpt veach-ajar 0.968,
-# medians of 7 pairs in turn), the same images bit for bit. No -march=native by default: 2-4%
-# more, but images would then depend on the building machine (FMA contraction).
+# medians of 7 pairs in turn), the same images bit for bit.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Never contract a * b + c into one fused instruction: with FMA the result would depend on the
+# processor the code was compiled for, and an image (or the ranks of one mpirun on different
+# machines) would no longer be the same bit for bit. Without contraction the instruction set
+# only changes speed: IEEE operations round alike in every vector width.
+add_compile_options(-ffp-contract=off)
+# The building machine's instruction set (users build from source): 1-3% less CPU (bdpt Cornell
+# box 0.974, path veach-mis 0.986 wall, medians of 7 pairs in turn), images the same bit for bit
+# as the portable build's (docs/performance.md). -DLIGHTPATH_NATIVE=OFF builds for any x86-64.
+option(LIGHTPATH_NATIVE "Compile for the building machine's processor (-march=native)" ON)
+if(LIGHTPATH_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native LIGHTPATH_HAS_MARCH_NATIVE)
+  if(LIGHTPATH_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 
 # The sanitizer build of CI (tools/run-tests.sh): AddressSanitizer and UndefinedBehaviorSanitizer
 # everywhere, any report fatal. LIGHTPATH_FUZZ adds libFuzzer's coverage instrumentation and the
