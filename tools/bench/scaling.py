@@ -20,7 +20,7 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from pass_time import render  # noqa: E402  (one owner for running a render and its statistics)
-from throughput import bench_files, commit_of, machine, samples_per_second  # noqa: E402
+from throughput import Report, bench_files, commit_of, machine, samples_per_second  # noqa: E402
 
 RESOLUTIONS = [(256, 256), (640, 360), (1280, 720)]
 
@@ -41,14 +41,13 @@ def main():
     if not os.access(exe, os.X_OK):
         sys.exit("scaling: no lightpath executable at %s (use --build)" % exe)
     cores = os.cpu_count() or 1
-    lines = ["# Scaling: threads and image size (%s)" % commit_of(args.build), "",
-             "%s; %d rounds in turn per row; samples/s from each render's statistics (render time only)." %
-             (machine(), args.rounds), "",
-             "## Threads: %d against 1" % cores, "",
-             "| scene | integrator | spp | samples/s, 1 thread | samples/s, %d threads | ratio (min-max) |" % cores,
-             "|---|---|---|---|---|---|"]
-    for line in lines:
-        print(line, flush=True)
+    report = Report()
+    report.add("# Scaling: threads and image size (%s)" % commit_of(args.build), "",
+               "%s; %d rounds in turn per row; samples/s from each render's statistics (render time only)." %
+               (machine(), args.rounds), "",
+               "## Threads: %d against 1" % cores, "",
+               "| scene | integrator | spp | samples/s, 1 thread | samples/s, %d threads | ratio (min-max) |" % cores,
+               "|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as out_dir:
         for name, scene, spp in bench_files(args.shared, args.scenes):
             for integrator in args.integrators.split(","):
@@ -61,17 +60,13 @@ def main():
                 row = "| %s | %s | %d | %.0f | %.0f | %.2f (%.2f-%.2f) |" % (
                     name, integrator, n, statistics.median(one), statistics.median(many), statistics.median(ratios),
                     min(ratios), max(ratios))
-                lines.append(row)
-                print(row, flush=True)
+                report.add(row)
 
         scene = dict((n, p) for n, p, _ in bench_files(args.shared, args.res_scene))[args.res_scene]
-        head = ["", "## Image size: %s at %d spp, all threads" % (args.res_scene, args.res_spp), "",
-                "| integrator | " + " | ".join("samples/s at %dx%d" % r for r in RESOLUTIONS) +
-                " | " + " | ".join("cost per sample at %dx%d / at %dx%d" % (r + RESOLUTIONS[-1]) for r in RESOLUTIONS[:-1]) + " |",
-                "|---|" + "---|" * (2 * len(RESOLUTIONS) - 1)]
-        for line in head:
-            print(line, flush=True)
-        lines += head
+        report.add("", "## Image size: %s at %d spp, all threads" % (args.res_scene, args.res_spp), "",
+                   "| integrator | " + " | ".join("samples/s at %dx%d" % r for r in RESOLUTIONS) +
+                   " | " + " | ".join("cost per sample at %dx%d / at %dx%d" % (r + RESOLUTIONS[-1]) for r in RESOLUTIONS[:-1]) + " |",
+                   "|---|" + "---|" * (2 * len(RESOLUTIONS) - 1))
         for integrator in args.integrators.split(","):
             rates = {r: [] for r in RESOLUTIONS}
             for _ in range(args.rounds):
@@ -81,11 +76,8 @@ def main():
             med = {r: statistics.median(v) for r, v in rates.items()}
             row = "| %s | " % integrator + " | ".join("%.0f" % med[r] for r in RESOLUTIONS) + " | " + \
                   " | ".join("%.3f" % (med[RESOLUTIONS[-1]] / med[r]) for r in RESOLUTIONS[:-1]) + " |"
-            lines.append(row)
-            print(row, flush=True)
-    if args.out:
-        with open(args.out, "w", encoding="utf-8") as f:
-            f.write("\n".join(lines) + "\n")
+            report.add(row)
+    report.write(args.out)
 
 
 if __name__ == "__main__":

@@ -78,6 +78,23 @@ def timed_render(exe, scene, integrator, spp, threads, out_dir):
     return samples_per_second(stats), rays, wall - seconds(stats, "render time"), render_began(stats)
 
 
+class Report:
+    """The lines of a Markdown report: each printed as it comes, all written to a file at the end."""
+
+    def __init__(self):
+        self.lines = []
+
+    def add(self, *lines):
+        for line in lines:
+            self.lines.append(line)
+            print(line, flush=True)
+
+    def write(self, path):
+        if path:
+            with open(path, "w", encoding="utf-8") as f:
+                f.write("\n".join(self.lines) + "\n")
+
+
 def commit_of(build):
     """The short commit of the source tree a build folder was configured from (or "?")."""
     try:
@@ -118,17 +135,16 @@ def main():
         if not os.access(exes[key], os.X_OK):
             sys.exit("throughput: no lightpath executable at %s (use --%s)" % (exes[key], "build" if key == "new" else key))
 
-    lines = ["# Throughput: %s against %s" % (commit_of(args.build), commit_of(args.base)), "",
-             "%s; %s; %d rounds in turn per row, threads %s; bench settings at the spp below (pcbpt a quarter)." %
-             (datetime.date.today().isoformat(), machine(), args.rounds, args.threads or "all"), "",
-             "Ratios are new / base per round: median (min-max); above 1 the new build is faster. Load: the "
-             "process's wall time less its render time, median seconds (process start, scene load and writing "
-             "the image); first pass: when the new build's render began, from its own statistics.", "",
-             "| scene | integrator | spp | samples/s base | samples/s new | new / base | rays/s new / base "
-             "| load base [s] | load new [s] | first pass new [s] |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
-    for line in lines:
-        print(line, flush=True)
+    report = Report()
+    report.add("# Throughput: %s against %s" % (commit_of(args.build), commit_of(args.base)), "",
+               "%s; %s; %d rounds in turn per row, threads %s; bench settings at the spp below (pcbpt a quarter)." %
+               (datetime.date.today().isoformat(), machine(), args.rounds, args.threads or "all"), "",
+               "Ratios are new / base per round: median (min-max); above 1 the new build is faster. Load: the "
+               "process's wall time less its render time, median seconds (process start, scene load and writing "
+               "the image); first pass: when the new build's render began, from its own statistics.", "",
+               "| scene | integrator | spp | samples/s base | samples/s new | new / base | rays/s new / base "
+               "| load base [s] | load new [s] | first pass new [s] |",
+               "|---|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as out_dir:
         for name, scene, spp in bench_files(args.shared, args.scenes):
             for integrator in args.integrators.split(","):
@@ -143,11 +159,8 @@ def main():
                 row = "| %s | %s | %d | %.0f | %.0f | %.3f (%.3f-%.3f) | %.3f | %.2f | %.2f | %.2f |" % (
                     name, integrator, n, med["base"][0], med["new"][0], statistics.median(ratio), min(ratio),
                     max(ratio), statistics.median(rays), med["base"][2], med["new"][2], med["new"][3])
-                lines.append(row)
-                print(row, flush=True)
-    if args.out:
-        with open(args.out, "w", encoding="utf-8") as f:
-            f.write("\n".join(lines) + "\n")
+                report.add(row)
+    report.write(args.out)
 
 
 if __name__ == "__main__":
