@@ -4,8 +4,23 @@
 #include "core/image/image_io_internal.h"
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <sys/mman.h>
 
 namespace lp {
+
+void adviseHugePages(void* p, size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr uintptr_t Huge = uintptr_t(2) << 20;
+  if (!p || bytes < 2 * Huge) return;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + Huge - 1) & ~(Huge - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(Huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // advice only: errors ignored
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
 
 Spectrum Image::rgb(int x, int y) const {
   if (channels >= 3) return Spectrum(at(x, y, 0), at(x, y, 1), at(x, y, 2));

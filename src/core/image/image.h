@@ -9,6 +9,20 @@
 
 namespace lp {
 
+// Asks the kernel to back the whole 2 MiB pages inside [p, p + bytes) with transparent huge
+// pages, for buffers of several MiB (no effect on small ones, nor where the kernel says no).
+void adviseHugePages(void* p, size_t bytes);
+// v resized to n zeroed values, its memory advised as above before the zeros touch it: a 2000 x
+// 3008 texture is 72 MB of floats, which in 4 KiB pages took 18000 page faults, a third of
+// veach-ajar's load time on a virtual machine (docs/performance.md).
+template <class T>
+void resizeZeroed(std::vector<T>& v, size_t n) {
+  v.clear();
+  v.reserve(n);
+  adviseHugePages(v.data(), n * sizeof(T));
+  v.resize(n);
+}
+
 struct Image {
   int width = 0, height = 0, channels = 3;
   std::vector<float> pixels;  // row-major, top row first, `channels` floats per pixel
@@ -17,7 +31,7 @@ struct Image {
   bool displayEncoded = false;
 
   Image() = default;
-  Image(int w, int h, int c = 3) : width(w), height(h), channels(c), pixels(size_t(w) * h * c, 0.f) {}
+  Image(int w, int h, int c = 3) : width(w), height(h), channels(c) { resizeZeroed(pixels, size_t(w) * h * c); }
   float& at(int x, int y, int c) { return pixels[(size_t(y) * width + x) * channels + c]; }
   float at(int x, int y, int c) const { return pixels[(size_t(y) * width + x) * channels + c]; }
   Spectrum rgb(int x, int y) const;

@@ -89,7 +89,7 @@ Outcome decode(const uint8_t* data, size_t size, std::vector<uint8_t>& pixels, i
     return Outcome::Failed;
   }
   try {
-    pixels.resize(row * size_t(height));
+    resizeZeroed(pixels, row * size_t(height));
   } catch (const std::bad_alloc&) {
     std::snprintf(message, JMSG_LENGTH_MAX, "not enough memory for %d x %d x %d samples", width, height, channels);
     jpeg_destroy_decompress(&cinfo);

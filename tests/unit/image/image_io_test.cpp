@@ -10,6 +10,7 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfRgbaFile.h>
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cfloat>
 #include <stb_image_write.h>
 
@@ -180,4 +181,22 @@ TEST(ImageType, RgbOfGreyAndColourPixels) {
   lp::Image grey(1, 1, 1);
   grey.pixels = {0.7f};
   EXPECT_EQ(grey.rgb(0, 0), lp::Spectrum(0.7f));
+}
+
+// A buffer asked for in huge pages is an ordinary zeroed buffer of the size asked, whether the
+// advice applies (several MiB), cannot (under 4 MiB, or not aligned) or meets existing contents.
+TEST(ImageBuffers, ResizeZeroedGivesZerosOfTheSizeAskedWhateverTheAdvice) {
+  for (const size_t n : {size_t(0), size_t(7), size_t(1) << 20, (size_t(5) << 20) + 3}) {
+    std::vector<float> v(3, 2.f);
+    lp::resizeZeroed(v, n);
+    ASSERT_EQ(v.size(), n);
+    EXPECT_TRUE(std::all_of(v.begin(), v.end(), [](float x) { return x == 0.f; })) << n;
+  }
+  std::vector<uint8_t> bytes;
+  lp::resizeZeroed(bytes, (size_t(9) << 20) + 1);
+  EXPECT_EQ(std::count(bytes.begin(), bytes.end(), uint8_t(0)), std::ptrdiff_t(bytes.size()));
+  lp::adviseHugePages(nullptr, size_t(1) << 30);  // no buffer: nothing to advise, no crash
+  const lp::Image image(2000, 1500, 3);            // 36 MB of floats
+  EXPECT_EQ(image.pixels.size(), size_t(2000) * 1500 * 3);
+  EXPECT_EQ(image.pixels.back(), 0.f);
 }
