@@ -153,8 +153,10 @@ class PlyBody {
   }
   bool nextBinary(PlyType type, double& value) {
     const size_t size = typeSize(type);
-    if (size_t(end_ - p_) < size) return false;
     unsigned char raw[8];
+    // typeSize() is at most 8; saying so here also tells GCC 12, whose AVX-512 code for
+    // std::reverse otherwise warns of a 32-byte write into raw.
+    if (size > sizeof raw || size_t(end_ - p_) < size) return false;
     std::memcpy(raw, p_, size);
     p_ += size;
     const uint16_t probe = 1;
