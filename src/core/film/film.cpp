@@ -1,7 +1,6 @@
 #include "core/film/film.h"
 #include "core/plugin/builtin.h"
 #include "core/plugin/plugin.h"
-#include <cassert>
 #include <cmath>
 #include <sstream>
 
@@ -34,8 +33,14 @@ void ImageBlock::add(const double* sums) {
 namespace {
 
 // A filter reaches at most 2 * 8 + 1 pixels along an axis (its radius is at most 8,
-// rfilter.cpp), one more or two where float rounding of raster -/+ radius crosses an integer.
+// rfilter.cpp), one more or two where float rounding of raster -/+ radius crosses an integer
+// (film coordinates are below 65536 + 8, where a float's step is 1/128).
 constexpr int MaxFootprint = 19;
+// A footprint wider than that comes only from a raster position far outside any film (where
+// float steps exceed a pixel): such a sample is dropped rather than written past the tables.
+bool footprintFits(int x0, int x1, int y0, int y1) {
+  return x1 >= x0 && y1 >= y0 && x1 - x0 < MaxFootprint && y1 - y0 < MaxFootprint;
+}
 
 // The filter's values at the pixel centres first + 0.5 .. last + 0.5 relative to coordinate c,
 // computed once per axis and sample: a separable filter's 2D weight is their product, which
@@ -43,7 +48,6 @@ constexpr int MaxFootprint = 19;
 // sample for the default Gaussian instead of 8). The values are the same floats, so the sums
 // are the same bit for bit.
 void filterValues(const ReconstructionFilter& filter, int first, int last, float c, float* out) {
-  assert(last - first < MaxFootprint);
   for (int i = first; i <= last; ++i) out[i - first] = filter.eval(float(i) + 0.5f - c);
 }
 
@@ -58,7 +62,7 @@ void ImageBlock::put(const Point2& raster, const Spectrum& value) {
   const int x1 = std::min(int(std::floor(raster.x - 0.5f + r)), offset_.x + size_.x + border_ - 1);
   const int y0 = std::max(int(std::floor(raster.y - 0.5f - r)) + 1, offset_.y - border_);
   const int y1 = std::min(int(std::floor(raster.y - 0.5f + r)), offset_.y + size_.y + border_ - 1);
-  if (x1 < x0 || y1 < y0) return;
+  if (!footprintFits(x0, x1, y0, y1)) return;
   float wx[MaxFootprint], wy[MaxFootprint];
   filterValues(*filter_, x0, x1, raster.x, wx);
   filterValues(*filter_, y0, y1, raster.y, wy);
@@ -149,7 +153,7 @@ void Film::spreadSplats(const SplatList& splats, double* lightImage) const {
     // Spread with the reconstruction filter, normalised so each splat keeps its energy.
     const int x0 = int(std::floor(s.raster.x - 0.5f - r)) + 1, x1 = int(std::floor(s.raster.x - 0.5f + r));
     const int y0 = int(std::floor(s.raster.y - 0.5f - r)) + 1, y1 = int(std::floor(s.raster.y - 0.5f + r));
-    if (x1 < x0 || y1 < y0) continue;
+    if (!footprintFits(x0, x1, y0, y1)) continue;
     filterValues(*filter_, x0, x1, s.raster.x, wx);
     filterValues(*filter_, y0, y1, s.raster.y, wy);
     double total = 0.0;

@@ -52,6 +52,37 @@ TEST(Film, SplatsKeepTheirEnergyUnderAnyFilter) {
   }
 }
 
+// The widest filter (radius 8: 17 pixels an axis) keeps a splat's energy, in the film and at
+// its edge; a splat far outside any film (where a float's step exceeds a pixel, so that its
+// footprint could round wider than the filter's) changes nothing and writes nowhere else
+// (the sanitizer build would report a write past the filter tables).
+TEST(Film, WidestFilterKeepsEnergyAndFarSplatsAreHarmless) {
+  lp::Properties fp("gaussian");
+  fp.setFloat("stddev", 2.f);
+  auto rf = lp::PluginRegistry::instance().create(lp::ObjectKind::RFilter, "gaussian", fp);
+  lp::Properties p("hdrfilm");
+  p.setInt("width", 40);
+  p.setInt("height", 40);
+  p.addChild(rf);
+  auto film = std::dynamic_pointer_cast<lp::Film>(lp::PluginRegistry::instance().create(lp::ObjectKind::Film, "hdrfilm", p));
+  // At 2^27 a float's step is 16 pixels: raster - 8 and raster + 8 are ties that round to even,
+  // for some of these splats outwards on both sides (a footprint of 33 pixels).
+  lp::SplatList far;
+  for (int k = 0; k < 100; ++k) {
+    far.push_back({{134217728.f + 16.f * float(k), 20.3f}, lp::Spectrum(1.f)});
+    far.push_back({{20.3f, 134217728.f + 16.f * float(k)}, lp::Spectrum(1.f)});
+  }
+  film->addSplats(far);
+  film->addSplats({{{20.3f, 19.7f}, lp::Spectrum(2.f)}});
+  const lp::Image img = film->develop(1.0);
+  double sum = 0;
+  for (size_t i = 0; i < img.pixels.size(); i += 3) sum += img.pixels[i];
+  EXPECT_NEAR(sum, 2.0, 1e-5);
+  lp::ImageBlock block({0, 0}, {40, 40}, &film->filter());
+  block.put({134217728.f, 20.f}, lp::Spectrum(1.f));  // outside the block: no weight anywhere
+  for (const auto& v : block.data()) EXPECT_EQ(v.w, 0.0);
+}
+
 TEST(Film, CropWindowOutsideTheFilmIsAnError) {
   lp::Properties p("hdrfilm");
   p.setInt("width", 8);
