@@ -67,7 +67,12 @@ SWEEP = [("pcbpt-M30", ["emitterPaths=30"]), ("pcbpt-M300", ["emitterPaths=300"]
          ("pcbpt-K3", ["connections=3"]), ("pcbpt-K30", ["connections=30"]),
          ("pcbpt-u0.1", ["uniformShare=0.1"]), ("pcbpt-u0.5", ["uniformShare=0.5"]),
          ("pcbpt-recordBsdf", ["recordBsdf=true"]), ("pcbpt-distance", ["interpolation=distance"]),
-         ("pcbpt-normal", ["interpolation=normal"])]
+         ("pcbpt-normal", ["interpolation=normal"]),
+         ("pcbpt-c4", ["misCounts=4"]), ("pcbpt-c16", ["misCounts=16"]), ("pcbpt-c64", ["misCounts=64"]),
+         ("pcbpt-uncorrelated", ["misCounts=uncorrelated"]), ("pcbpt-auto", ["autoSelect=true"]),
+         ("pcbpt-c64-K3", ["misCounts=64", "connections=3"]), ("pcbpt-c64-K5", ["misCounts=64", "connections=5"]),
+         ("pcbpt-c64-M30", ["misCounts=64", "emitterPaths=30"]),
+         ("pcbpt-c64-M50-K5", ["misCounts=64", "emitterPaths=50", "connections=5"])]
 SWEEP_SCENES = ["veach-ajar", "living-room-2-slit", "dining-room"]
 # label -> (integrator, its -P parameters)
 CONFIGS = {"bdpt": ("bdpt", []), "pcbpt": ("pcbpt", []), "path": ("path", [])}
@@ -197,6 +202,8 @@ def main():
     ap.add_argument("--settings", default="",
                     help="with --sweep: only these of its settings (comma-separated labels, e.g. pcbpt-K3,pcbpt-normal)")
     ap.add_argument("--sweep-file", default="sweep.md", help="with --sweep: the Markdown file written into --out")
+    ap.add_argument("--sweep-all-only", action="store_true",
+                    help="with --sweep: render the settings with all paths only (bdpt and pcbpt in both modes)")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "results"), help="output folder")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"), help="build folder with lightpath and exr2npy")
     ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"), help="the shared folder")
@@ -219,7 +226,9 @@ def main():
         if unknown:
             fail("unknown setting %s (have: %s)" % (", ".join(unknown), ", ".join(label for label, _ in SWEEP)))
         labels = ["bdpt", "pcbpt"] + chosen
-        INTEGRATORS = {"all": labels, "inner": labels}
+        # --sweep-all-only: the settings with all paths only (inner-path images of other MIS
+        # counts are other integrals, which the inner columns could not compare with bdpt's).
+        INTEGRATORS = {"all": labels, "inner": ["bdpt", "pcbpt"] if args.sweep_all_only else labels}
     unknown = [s for s in scenes if s not in SCENES]
     if unknown:
         fail("unknown scene %s (have: %s)" % (", ".join(unknown), ", ".join(SCENES)))
@@ -418,14 +427,17 @@ def write_sweep(out, scenes, table, budget, args, measured, wall):
              "- budget: %g s per render, %d seeds per setting and mode, threads: %s; errors as in table.md" % (
                  budget, args.seeds, args.threads or "all"), "",
              "E_B/E: bdpt's nRMSE over the setting's (above 1: better than bdpt); spp: passes reached.", "",
-             "| scene | setting | nRMSE all | E_B/E all | nRMSE inner | E_B/E inner | spp |", "|---|---|---|---|---|---|---|"]
+             "| scene | setting | nRMSE all | E_B/E all | E_B/E by relMSE, all | nRMSE inner | E_B/E inner | spp |",
+             "|---|---|---|---|---|---|---|---|"]
     for scene in scenes:
         b, bi = table[(scene, "all", "bdpt")], table[(scene, "inner", "bdpt")]
         for label in INTEGRATORS["all"]:
-            a, i = table[(scene, "all", label)], table[(scene, "inner", label)]
+            a, i = table[(scene, "all", label)], table.get((scene, "inner", label))
             name = label if label != "pcbpt" else "pcbpt (M 100, K 10, u 0.25)"
-            lines.append("| %s | %s | %.4f | %.2f | %.4f | %.2f | %d |" % (
-                scene, name, a[0], ratio(b[0], a[0]), i[0], ratio(bi[0], i[0]), a[3]))
+            inner = "%.4f | %.2f" % (i[0], ratio(bi[0], i[0])) if i else "- | -"
+            lines.append("| %s | %s | %.4f | %.2f | %.2f | %s | %d |" % (
+                scene, name, a[0], ratio(b[0], a[0]), ratio(math.sqrt(max(b[1], 0.0)), math.sqrt(max(a[1], 0.0))),
+                inner, a[3]))
     with open(os.path.join(out, args.sweep_file), "w") as f:
         f.write("\n".join(lines) + "\n")
 

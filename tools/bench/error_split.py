@@ -42,10 +42,12 @@ PARTS = {"bdpt": ("part-inner", "part-boundary"), "pcbpt": ("part-cache", "part-
 STRATEGY = re.compile(r"-s(\d+)-t(\d+)-weighted\.exr$")
 
 
-def render(exe, scene_file, integrator, spp, seed, threads, defines, out):
+def render(exe, scene_file, integrator, spp, seed, threads, defines, out, params=()):
     cmd = [exe, "-i", integrator, "--spp", str(spp), "--seed", str(seed), "--strategies", "-z", "-q", "-o", out]
     for d in defines:
         cmd += ["-D", d]
+    for p in params:
+        cmd += ["-P", p]
     if threads:
         cmd += ["-p", str(threads)]
     cmd.append(scene_file)
@@ -96,6 +98,8 @@ def main():
     ap.add_argument("--build", default=os.path.join(et.ROOT, "build"), help="build folder with lightpath and exr2npy")
     ap.add_argument("--shared", default=os.path.join(et.ROOT, "..", "shared"), help="the shared folder")
     ap.add_argument("--threads", type=int, default=0, help="render threads (default: all cores)")
+    ap.add_argument("--pcbpt-param", action="append", default=[], metavar="NAME=VALUE",
+                    help="a parameter of pcbpt's renders (repeatable), e.g. misCounts=64")
     args = ap.parse_args()
     measured = et.commit()
     started = datetime.datetime.now()
@@ -125,12 +129,13 @@ def main():
                     out = os.path.join(render_dir, "%s-%s-%d.exr" % (scene, integrator, seed))
                     if not (args.reuse and os.path.isfile(out)):
                         print("error_split: %s %s seed %d, %d spp" % (scene, integrator, seed, spp[integrator]), flush=True)
-                        render(exe, scene_file, integrator, spp[integrator], seed, args.threads, defines, out)
+                        render(exe, scene_file, integrator, spp[integrator], seed, args.threads, defines, out,
+                               args.pcbpt_param if integrator == "pcbpt" else ())
             results[scene] = {i: split(images, os.path.join(render_dir, "%s-%s-1" % (scene, i)),
                                        os.path.join(render_dir, "%s-%s-2" % (scene, i)), i, spp[i])
                               for i in ("bdpt", "pcbpt")}
     wall = (datetime.datetime.now() - started).total_seconds()
-    write(args.out, scenes, results, spp, defines, measured, wall)
+    write(args.out, scenes, results, spp, defines, measured, wall, args.pcbpt_param)
     print(open(os.path.join(args.out, "error-split.md")).read())
 
 
@@ -138,13 +143,14 @@ def fmt(x):
     return "%.3g" % x if math.isfinite(x) else "nan"
 
 
-def write(out, scenes, results, spp, defines, measured, wall):
+def write(out, scenes, results, spp, defines, measured, wall, params=()):
     lines = ["# Where the error comes from: inner paths and boundary strategies", "",
              "- date: %s UTC" % datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"),
              "- machine: %s" % et.machine(), "- commit: %s" % measured,
              "- the whole run took %.1f min" % (wall / 60.0),
              "- renders: bdpt %d spp, pcbpt %d spp, seeds 1 and 2, `--strategies`%s; the bench files' other settings" % (
                  spp["bdpt"], spp["pcbpt"], (", -D " + " -D ".join(defines)) if defines else ""),
+             "- pcbpt's parameters: %s" % (", ".join(params) if params else "its defaults"),
              "- V: the variance of one pass, spp * mean((X_1 - X_2)^2) / 2, over the squared mean of the whole "
              "image (so V of the image is the nRMSE^2 of a one-pass render); tools/bench/error_split.py", ""]
     lines += ["| scene | integrator | s / pass | V image | V inner | V boundary | boundary share of V | inner share of the image |",

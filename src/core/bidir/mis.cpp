@@ -57,5 +57,37 @@ double misWeight(const MisVertex* x, int n, int s, const double* counts, MisHeur
   return own / sum;
 }
 
+MisTerms misTerms(const MisVertex* x, int n, int s, const double* counts, MisHeuristic h) {
+  MisTerms m;
+  if (!strategyFeasible(x, n, s)) return m;
+  auto count = [&](int i) { return counts ? counts[i] : 1.0; };
+  auto isInner = [n](int i) { return i >= 2 && n - i >= 2; };
+  auto add = [&](int i, double value) { (isInner(i) ? m.inner : m.other) += value; };
+  m.own = term(count(s), h);
+  if (!(m.own > 0.0)) return MisTerms{};
+  m.ownIsInner = isInner(s);
+  add(s, m.own);
+  // The same two sweeps as misWeight, in the same order.
+  double ratio = 1.0;
+  for (int i = s + 1; i <= n; ++i) {
+    ratio *= x[i - 1].pdfLight / nonZero(x[i - 1].pdfSensor);
+    if (ratio == 0.0) break;
+    if (strategyFeasible(x, n, i)) add(i, term(count(i) * ratio, h));
+  }
+  ratio = 1.0;
+  for (int i = s - 1; i >= 0; --i) {
+    ratio *= x[i].pdfSensor / nonZero(x[i].pdfLight);
+    if (ratio == 0.0) break;
+    if (strategyFeasible(x, n, i)) add(i, term(count(i) * ratio, h));
+  }
+  return m;
+}
+
+double MisTerms::weight(double innerCount, MisHeuristic h) const {
+  if (!(own > 0.0)) return 0.0;
+  const double f = term(innerCount, h);
+  return own * (ownIsInner ? f : 1.0) / (other + f * inner);
+}
+
 }  // namespace bidir
 }  // namespace lp

@@ -44,5 +44,19 @@ bool strategyFeasible(const MisVertex* path, int n, int s);
 double misWeight(const MisVertex* path, int n, int s, const double* counts = nullptr,
                  MisHeuristic heuristic = MisHeuristic::Balance);
 
+// The terms of misWeight's sum for strategy s, split into the inner strategies (s >= 2 and
+// n - s >= 2, the ones pcbpt's cache makes) and the rest, so that the weight under any count c
+// of the inner strategies follows without another sweep: with f = c (balance) or c^2 (power),
+//   w(c) = own * (inner(s) ? f : 1) / (other + f * inner).
+// `counts` are those of every inner count one (StrategyCounts with innerCount = 1). own = 0:
+// the strategy cannot produce the path (or takes no samples).
+struct MisTerms {
+  double own = 0.0, inner = 0.0, other = 0.0;
+  bool ownIsInner = false;
+  double weight(double innerCount, MisHeuristic h) const;
+};
+MisTerms misTerms(const MisVertex* path, int n, int s, const double* counts = nullptr,
+                  MisHeuristic heuristic = MisHeuristic::Balance);
+
 }  // namespace bidir
 }  // namespace lp

@@ -21,7 +21,7 @@ void StrategyRecorder::record(int s, int t, const Spectrum& value, const MisPath
                               bool splat) {
   if (isBlack(value)) return;  // the connection functions fill `mis` for every non-black sample
   const double w = misWeight(mis.vertices, mis.n, s, counts_.fill(mis.n, countScratch_), options_.heuristic);
-  if (observer_) observer_->observe(s, t, value, mis, w);
+  if (observer_) observer_->observeAt(s, t, value, mis, w, raster, splat);
   const Spectrum weighted = value * float(w);
   const bool keep = !options_.innerOnly || (s >= 2 && t >= 2);
   if (keep) {
@@ -56,6 +56,12 @@ void runStrategies(const Scene& scene, const Subpaths& paths, const Point2& rast
   const int maxLength = options.maxLength();
   for (int t = 2; t <= nz; ++t) {
     const PathVertex& C = z[t - 1];
+    if (which == StrategySet::Inner) {
+      if (C.kind == VertexKind::Surface)
+        for (int s = 2; s <= ny && s + t - 1 <= maxLength; ++s)
+          out.record(s, t, connectVertices(scene, y, s, z, t, mis), mis, raster, false);
+      continue;
+    }
     // s = 0: the sensor subpath found an emitter by itself.
     if (C.kind == VertexKind::Environment) {
       for (const Emitter* e : scene.infiniteEmitters())
@@ -80,7 +86,7 @@ void runStrategies(const Scene& scene, const Subpaths& paths, const Point2& rast
         out.record(s, t, connectVertices(scene, y, s, z, t, mis), mis, raster, false);
   }
   // t = 1: light tracing into the light image.
-  if (options.lightImage)
+  if (options.lightImage && which != StrategySet::Inner)
     for (int s = 1; s <= ny && s <= maxLength; ++s) {
       Point2 where;
       const Spectrum value = connectSensor(scene, y, s, sampler, where, mis);

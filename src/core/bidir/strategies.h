@@ -27,7 +27,13 @@ class StrategyObserver {
  public:
   virtual ~StrategyObserver() = default;
   // The unweighted sample of strategy (s, t) (never black), its path and its MIS weight.
-  virtual void observe(int s, int t, const Spectrum& value, const MisPath& mis, double weight) = 0;
+  virtual void observe(int s, int t, const Spectrum& value, const MisPath& mis, double weight) {}
+  // The same with the sample's film position (`splat`: a light-image sample, anywhere on the
+  // film), which pcbpt's pilot needs; by default it forwards to observe.
+  virtual void observeAt(int s, int t, const Spectrum& value, const MisPath& mis, double weight,
+                         const Point2& raster, bool splat) {
+    observe(s, t, value, mis, weight);
+  }
 };
 
 // Takes the samples of one pixel sample's strategies.
@@ -35,7 +41,7 @@ class StrategyRecorder {
  public:
   StrategyRecorder(const BidirOptions& options, const StrategyCounts& counts, const StrategyImages& images,
                    SampleSink& sink, double* countScratch);
-  // Tests only; the integrators leave it unset. Not owned.
+  // Tests and pcbpt's pilot passes; rendering leaves it unset. Not owned.
   void setObserver(StrategyObserver* observer) { observer_ = observer; }
   // The unweighted sample f / p of strategy (s, t) (black: no path; otherwise `mis` holds its
   // path), at film position `raster`; splat: a light-image sample (t = 1) anywhere on the film.
@@ -63,6 +69,7 @@ enum class StrategySet : uint8_t {
   All,       // every (s, t): bdpt
   Boundary,  // only s < 2 or t < 2 (emitter hits, next-event estimation, light tracing): pcbpt,
              // which makes the s >= 2, t >= 2 connections itself
+  Inner,     // only s >= 2 and t >= 2: the rest of All, for pcbpt's pilot (no random numbers)
 };
 
 // One sensor subpath z_0 .. z_{nz-1} and one emitter subpath y_0 .. y_{ny-1} of the same sample.

@@ -18,6 +18,7 @@ namespace {
 
 struct Rendered {
   Image image;
+  std::string autoChoice;  // pcbpt's autoSelect: what its pilot chose (statistics "autoChoice")
 };
 
 // Renders the scene file with `integrator` (the files read it as $integrator) and `params` added
@@ -32,7 +33,10 @@ Rendered renderFile(const std::string& integrator, const std::string& path, Defi
   RenderOptions ro;
   ro.progress = false;
   RenderResult r = lptest::renderExpectingValidSamples(*scene, ro, path + " " + integrator + " " + params);
-  return {r.image};
+  Rendered out{r.image, ""};
+  for (const auto& [name, value] : scene->integrator().statistics())
+    if (name == "autoChoice") out.autoChoice = value;
+  return out;
 }
 
 struct Agreement {
@@ -130,6 +134,8 @@ TEST(PcbptIntegrator, FurnaceGivesItsExactValueWithExtremeSettings) {
       R"(<integer name="emitterPaths" value="1"/><integer name="connections" value="1"/>)",
       R"(<integer name="knn" value="32"/><float name="cacheRatio" value="0.002"/>)",
       R"(<string name="misCounts" value="uncorrelated"/>)",
+      R"(<string name="misCounts" value="16"/>)",
+      R"(<boolean name="autoSelect" value="true"/>)",
       R"(<boolean name="recordBsdf" value="true"/>)",
       R"(<string name="interpolation" value="distance"/>)",
       R"(<string name="interpolation" value="normal"/>)",
@@ -152,6 +158,40 @@ TEST(PcbptIntegrator, TheImageDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.pixels, two.pixels);
 }
 
+// autoSelect's pilot passes use streams of their own and are thrown away, so the image is exactly
+// that of the integrator the pilot chose: bdpt's strategies alone (then bdpt's image bit for
+// bit) or the cache with the chosen count (then pcbpt's image with that misCounts). Each of
+// those is unbiased (the furnace, the references), so the choice cannot bias the image however
+// it falls. The two scenes make the pilot choose each way (pinned: the choice is deterministic
+// for a seed): the Cornell box, where the cache cannot pay for itself, and veach-ajar, where
+// the light comes through the door gap; the choice is also the same for 1 and 2 threads.
+TEST(PcbptIntegrator, AutoSelectRendersExactlyWhatItChose) {
+  LP_REQUIRE_SHARED();
+  const std::string autoSelect = R"(<boolean name="autoSelect" value="true"/>)";
+  struct Case {
+    std::string scene;
+    Defines defines;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {cornell(), {{"width", "32"}, {"height", "32"}, {"maxDepth", "6"}}, "bdpt"},
+      {lptest::sharedDir() + "/scenes/veach-ajar/bench.xml", {{"width", "64"}, {"height", "36"}}, "cache, innerCount 64"},
+  };
+  for (const Case& c : cases) {
+    const Rendered chosen = renderFile("pcbpt", c.scene, c.defines, autoSelect, 4, 7);
+    EXPECT_EQ(chosen.autoChoice, c.expected) << c.scene;
+    const Rendered oneThread = renderFile("pcbpt", c.scene, c.defines, autoSelect, 4, 7, 1);
+    EXPECT_EQ(oneThread.autoChoice, chosen.autoChoice) << c.scene;
+    EXPECT_EQ(oneThread.image.pixels, chosen.image.pixels) << c.scene;
+    const bool bdpt = chosen.autoChoice == "bdpt";
+    const std::string count = bdpt ? "" : chosen.autoChoice.substr(chosen.autoChoice.rfind(' ') + 1);
+    const Rendered fixed = bdpt ? renderFile("bdpt", c.scene, c.defines, "", 4, 7)
+                                : renderFile("pcbpt", c.scene, c.defines,
+                                             "<string name=\"misCounts\" value=\"" + count + "\"/>", 4, 7);
+    EXPECT_EQ(chosen.image.pixels, fixed.image.pixels) << c.scene << ": " << chosen.autoChoice;
+  }
+}
+
 // Paths of at most two segments have no strategy with s >= 2 and t >= 2: pcbpt is bdpt then.
 TEST(PcbptIntegrator, WithoutInnerStrategiesItIsBdpt) {
   const Defines d{{"width", "24"}, {"height", "24"}, {"maxDepth", "2"}};
@@ -170,6 +210,15 @@ TEST(PcbptIntegrator, BadParametersAreErrorsAtTheirLine) {
       {R"(<float name="uniformShare" value="1"/>)", "uniformShare"},
       {R"(<float name="uniformShare" value="-0.1"/>)", "uniformShare"},
       {R"(<string name="misCounts" value="sometimes"/>)", "misCounts"},
+      {R"(<string name="misCounts" value="0"/>)", "misCounts"},
+      {R"(<string name="misCounts" value="-4"/>)", "misCounts"},
+      {R"(<string name="misCounts" value="4x"/>)", "misCounts"},
+      {R"(<string name="misCounts" value="inf"/>)", "misCounts"},
+      {R"(<boolean name="autoSelect" value="true"/><string name="autoCounts" value="1,,4"/>)", "autoCounts"},
+      {R"(<boolean name="autoSelect" value="true"/><string name="autoCounts" value="1,nan"/>)", "autoCounts"},
+      {R"(<boolean name="autoSelect" value="true"/><string name="autoCounts" value=""/>)", "autoCounts"},
+      {R"(<integer name="pilotPasses" value="1"/>)", "pilotPasses"},
+      {R"(<integer name="pilotStep" value="0"/>)", "pilotStep"},
       {R"(<string name="interpolation" value="nearest"/>)", "interpolation"},
   };
   for (const auto& [params, name] : bad) {

@@ -60,3 +60,40 @@ TEST(StrategyCounts, WeightsOfEveryStrategySumToOneUnderEachConfiguration) {
   }
   EXPECT_GT(checked, 10000);
 }
+
+// pcbpt's automatic mode weighs one pilot sample under several inner counts at once through
+// misTerms (mis.h). Its weight under every count must be misWeight's with that count filled in,
+// for both heuristics, with and without the light image; a split that put a strategy in the
+// wrong class (or left one out) fails here.
+TEST(StrategyCounts, SplitTermsGiveTheWeightOfEveryInnerCount) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> logPdf(-10.0, 5.0), unit(0.0, 1.0);
+  const double innerCounts[] = {1.0, 4.0, 16.0, 64.0, 0.25};
+  const lp::bidir::MisHeuristic heuristics[] = {lp::bidir::MisHeuristic::Balance, lp::bidir::MisHeuristic::Power};
+  int checked = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int n = 2 + int(rng() % 10);
+    std::vector<MisVertex> x(static_cast<size_t>(n));
+    for (auto& v : x) {
+      v.pdfLight = std::exp(logPdf(rng));
+      v.pdfSensor = std::exp(logPdf(rng));
+      v.delta = unit(rng) < 0.1;
+    }
+    x[n - 1].pdfLight = 0.0;
+    for (const bool lightImage : {true, false})
+      for (const auto h : heuristics) {
+        double base[16], scratch[16];
+        const double* ones = StrategyCounts{lightImage, 1.0}.fill(n, base);
+        for (int s = 0; s <= n; ++s) {
+          const lp::bidir::MisTerms terms = lp::bidir::misTerms(x.data(), n, s, ones, h);
+          for (const double c : innerCounts) {
+            const double expected = lp::bidir::misWeight(x.data(), n, s, StrategyCounts{lightImage, c}.fill(n, scratch), h);
+            const double got = terms.weight(c, h);
+            EXPECT_NEAR(got, expected, 1e-12 + 1e-9 * expected) << "n=" << n << " s=" << s << " c=" << c;
+            if (expected > 0.0) ++checked;
+          }
+        }
+      }
+  }
+  EXPECT_GT(checked, 20000);
+}

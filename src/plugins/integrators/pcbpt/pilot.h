@@ -1,0 +1,116 @@
+// pcbpt's automatic mode (`autoSelect`): a few pilot passes over a sparse grid of pixels measure,
+// for each candidate setting, the variance of one pass and what one pass costs, and the render
+// then uses the candidate with the least variance x cost. This follows Grittmann, Yazici,
+// Georgiev and Slusallek, "Efficiency-aware multiple importance sampling for bidirectional
+// rendering algorithms" (ACM TOG 41(4), 2022), who choose a bidirectional method's sample counts
+// from a pilot's variance and cost; here the candidates are the MIS count of the cache's
+// strategies (thesis eq. 3.7, 3.8 with c_i other than one) and no cache at all (bdpt's
+// strategies alone), so that pcbpt falls back to bdpt where the cache cannot pay.
+//
+// Every candidate is measured on the same pilot paths: a candidate changes only which samples
+// count and their MIS weights, never what is traced, so one pilot pixel sample yields an
+// estimate for each candidate at once (mis.h, MisTerms). The pilot passes use random streams of
+// their own and are discarded, so the choice is independent of every pass of the image, and each
+// of those passes is unbiased whichever candidate was chosen.
+#pragma once
+#include "core/bidir/mis.h"
+#include "core/bidir/strategies.h"
+#include "core/math/vec.h"
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lp {
+namespace pcbpt {
+
+struct Candidate {
+  bool cache = true;       // false: the bdpt strategies alone, no importance cache
+  double innerCount = 1.0; // with the cache: c of the strategies s >= 2, t >= 2
+  std::string label() const;
+};
+
+// What one pilot pass traced and computed, per phase (ray counts from the thread counters).
+struct PilotWork {
+  std::atomic<uint64_t> boundaryRays{0};      // walks, emitter hits, next-event estimation, light tracing
+  std::atomic<uint64_t> innerRays{0};         // bdpt's connections s >= 2, t >= 2
+  std::atomic<uint64_t> innerConnections{0};
+  std::atomic<uint64_t> cacheRays{0};         // the cache's connections
+  std::atomic<uint64_t> cacheDraws{0};
+  std::atomic<uint64_t> cacheConnections{0};  // distinct pool vertices connected to
+};
+
+// The cost of one full pass in units of one boundary ray (a ray of the walks, emitter hits,
+// next-event estimation or light tracing, with the work around it), as a model of counts and
+// not a clock, so that the choice is the same on every run, machine and thread count. The
+// weights are fitted to the pcbpt / bdpt pass-time ratios of the eight bench files
+// (docs/pcbpt.md, "Automatic selection": predicted ratios within 12% of the measured ones).
+struct CostModel {
+  double connectionRay = 1.5;  // a shadow ray of a connection s >= 2, t >= 2, with its BSDFs and MIS sweep
+  double draw = 0.2;           // one draw from a query's mixture (the lazy search)
+  double buildRay = 0.7;       // a ray of the cache's build (its walks and visibility rays)
+  double rowEntry = 0.2;       // one (record, pool vertex) pair of the cache's rows
+};
+
+// Sums of one pilot pass per pilot pixel and candidate, and the moments over the passes.
+class PilotTally {
+ public:
+  PilotTally(const Vec2i& cropOffset, const Vec2i& cropSize, int step, size_t candidates);
+  // The pilot pixels: every step-th pixel of the crop in x and y, starting half a step in.
+  size_t pixelCount() const { return pixels_.size(); }
+  const Vec2i& pixel(size_t i) const { return pixels_[i]; }
+  // The pilot pixel a film position falls in, or -1.
+  long indexOf(const Point2& raster) const;
+  // Thread-safe. Fixed point: integer sums are the same whatever order threads add in.
+  void add(size_t pixel, size_t candidate, double luminance);
+  // Folds the pass's sums into the moments and clears them; counts the passes.
+  void endPass();
+  // Mean over the pilot pixels of the sample variance of one pass's luminance (the passes are
+  // independent: each has its own cache); 0 with fewer than two passes.
+  double variance(size_t candidate) const;
+  // Mean luminance over pixels and passes.
+  double mean(size_t candidate) const;
+  // Values beyond the fixed-point range, clamped (counted; none is expected).
+  uint64_t clamped() const { return clamped_.load(); }
+
+ private:
+  Vec2i offset_, size_, start_;
+  int step_, columns_ = 0;
+  size_t candidates_;
+  std::vector<Vec2i> pixels_;
+  std::unique_ptr<std::atomic<int64_t>[]> sums_;
+  std::vector<double> first_, second_;
+  int passes_ = 0;
+  std::atomic<uint64_t> clamped_{0};
+};
+
+// Sees the samples of one pilot pixel sample (set by begin) and adds each candidate's weighted
+// luminance to the tally. One per thread.
+class PilotObserver final : public bidir::StrategyObserver {
+ public:
+  enum class Phase { Boundary, BdptInner, Cache };
+  PilotObserver(PilotTally& tally, const std::vector<Candidate>& candidates, const bidir::BidirOptions& options,
+                float splatScale);
+  void begin(size_t pixel, Phase phase, bool cacheUsable) {
+    pixel_ = pixel;
+    phase_ = phase;
+    cacheUsable_ = cacheUsable;
+  }
+  void setPhase(Phase phase) { phase_ = phase; }
+  void observeAt(int s, int t, const Spectrum& value, const bidir::MisPath& mis, double weight, const Point2& raster,
+                 bool splat) override;
+
+ private:
+  PilotTally& tally_;
+  const std::vector<Candidate>& candidates_;
+  const bidir::BidirOptions& options_;
+  float splatScale_;
+  size_t pixel_ = 0;
+  Phase phase_ = Phase::Boundary;
+  bool cacheUsable_ = true;
+  std::vector<double> counts_;
+};
+
+}  // namespace pcbpt
+}  // namespace lp
