@@ -72,7 +72,15 @@ SWEEP = [("pcbpt-M30", ["emitterPaths=30"]), ("pcbpt-M300", ["emitterPaths=300"]
          ("pcbpt-uncorrelated", ["misCounts=uncorrelated"]), ("pcbpt-auto", ["autoSelect=true"]),
          ("pcbpt-c64-K3", ["misCounts=64", "connections=3"]), ("pcbpt-c64-K5", ["misCounts=64", "connections=5"]),
          ("pcbpt-c64-M30", ["misCounts=64", "emitterPaths=30"]),
-         ("pcbpt-c64-M50-K5", ["misCounts=64", "emitterPaths=50", "connections=5"])]
+         ("pcbpt-c64-M50-K5", ["misCounts=64", "emitterPaths=50", "connections=5"]),
+         ("pcbpt-c64-u0.1", ["misCounts=64", "uniformShare=0.1"]),
+         ("pcbpt-c64-C0.02", ["misCounts=64", "cacheRatio=0.02"]),
+         ("pcbpt-c64-C0.01", ["misCounts=64", "cacheRatio=0.01"]),
+         ("pcbpt-c64-knn3", ["misCounts=64", "knn=3"]),
+         ("pcbpt-c64-C0.005", ["misCounts=64", "cacheRatio=0.005"]),
+         ("pcbpt-c64-C0.0025", ["misCounts=64", "cacheRatio=0.0025"]),
+         ("pcbpt-c64-C0.01-knn3", ["misCounts=64", "cacheRatio=0.01", "knn=3"]),
+         ("pcbpt-c64-C0.01-M200", ["misCounts=64", "cacheRatio=0.01", "emitterPaths=200"])]
 SWEEP_SCENES = ["veach-ajar", "living-room-2-slit", "dining-room"]
 # label -> (integrator, its -P parameters)
 CONFIGS = {"bdpt": ("bdpt", []), "pcbpt": ("pcbpt", []), "path": ("path", [])}

@@ -10,6 +10,7 @@
 #include "render_helpers.h"
 #include <gtest/gtest.h>
 #include <cmath>
+#include <sstream>
 #include <tbb/global_control.h>
 
 using namespace lp;
@@ -175,7 +176,7 @@ TEST(PcbptIntegrator, AutoSelectRendersExactlyWhatItChose) {
   };
   const std::vector<Case> cases = {
       {cornell(), {{"width", "32"}, {"height", "32"}, {"maxDepth", "6"}}, "bdpt"},
-      {lptest::sharedDir() + "/scenes/veach-ajar/bench.xml", {{"width", "64"}, {"height", "36"}}, "cache, innerCount 64"},
+      {lptest::sharedDir() + "/scenes/veach-ajar/bench.xml", {{"width", "64"}, {"height", "36"}}, "cache, innerCount 64, cacheRatio 0.04"},
   };
   for (const Case& c : cases) {
     const Rendered chosen = renderFile("pcbpt", c.scene, c.defines, autoSelect, 4, 7);
@@ -184,10 +185,20 @@ TEST(PcbptIntegrator, AutoSelectRendersExactlyWhatItChose) {
     EXPECT_EQ(oneThread.autoChoice, chosen.autoChoice) << c.scene;
     EXPECT_EQ(oneThread.image.pixels, chosen.image.pixels) << c.scene;
     const bool bdpt = chosen.autoChoice == "bdpt";
-    const std::string count = bdpt ? "" : chosen.autoChoice.substr(chosen.autoChoice.rfind(' ') + 1);
+    std::string count, ratio;  // from "cache, innerCount <c>, cacheRatio <r>"
+    if (!bdpt) {
+      std::istringstream label(chosen.autoChoice);
+      std::string word;
+      while (label >> word)
+        if (word == "innerCount") label >> count;
+        else if (word == "cacheRatio") label >> ratio;
+      if (!count.empty() && count.back() == ',') count.pop_back();
+    }
     const Rendered fixed = bdpt ? renderFile("bdpt", c.scene, c.defines, "", 4, 7)
                                 : renderFile("pcbpt", c.scene, c.defines,
-                                             "<string name=\"misCounts\" value=\"" + count + "\"/>", 4, 7);
+                                             "<string name=\"misCounts\" value=\"" + count +
+                                                 "\"/><float name=\"cacheRatio\" value=\"" + ratio + "\"/>",
+                                             4, 7);
     EXPECT_EQ(chosen.image.pixels, fixed.image.pixels) << c.scene << ": " << chosen.autoChoice;
   }
 }
@@ -219,6 +230,8 @@ TEST(PcbptIntegrator, BadParametersAreErrorsAtTheirLine) {
       {R"(<boolean name="autoSelect" value="true"/><string name="autoCounts" value=""/>)", "autoCounts"},
       {R"(<integer name="pilotPasses" value="1"/>)", "pilotPasses"},
       {R"(<integer name="pilotStep" value="0"/>)", "pilotStep"},
+      {R"(<boolean name="autoSelect" value="true"/><string name="autoCacheRatios" value="0.01,2"/>)", "autoCacheRatios"},
+      {R"(<boolean name="autoSelect" value="true"/><string name="autoCounts" value="1,4,"/>)", "autoCounts"},
       {R"(<string name="interpolation" value="nearest"/>)", "interpolation"},
   };
   for (const auto& [params, name] : bad) {

@@ -5,11 +5,11 @@
 // connections to cached emitter vertices drawn from the cache's interpolated distribution q,
 // each adding w * f / (K * M * q(j) * p) (thesis, eq. 3.4). MIS: the modified balance heuristic
 // (eq. 3.7, 3.8) through per-strategy sample counts; the weights ignore q (thesis, sec. 3.3).
+#include "cache_connections.h"
 #include "pilot.h"
 #include "core/bidir/path_storage.h"
 #include "core/bidir/strategies.h"
 #include "core/cache/importance_cache.h"
-#include "core/float_mode.h"
 #include "core/integrator/integrator.h"
 #include "core/log.h"
 #include "core/plugin/plugin.h"
@@ -18,9 +18,6 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 namespace lp {
 namespace {
@@ -47,6 +44,10 @@ class ProbabilisticConnections final : public Integrator {
     const bool oneAutoCount = props.has("autoCounts") && (props.type("autoCounts") == PropertyType::Integer ||
                                                           props.type("autoCounts") == PropertyType::Float);
     autoCounts_ = oneAutoCount ? numberText(props.getFloat("autoCounts")) : props.getString("autoCounts", "1,4,16,64");
+    const bool oneAutoRatio = props.has("autoCacheRatios") && (props.type("autoCacheRatios") == PropertyType::Integer ||
+                                                               props.type("autoCacheRatios") == PropertyType::Float);
+    autoCacheRatios_ = oneAutoRatio ? numberText(props.getFloat("autoCacheRatios"))
+                                    : props.getString("autoCacheRatios", "0.01");
     pilotPasses_ = props.getInt32("pilotPasses", 4);
     pilotStep_ = props.getInt32("pilotStep", 4);
     if (c.emitterPaths < 1) props.fail("emitterPaths", "must be at least 1");
@@ -69,23 +70,28 @@ class ProbabilisticConnections final : public Integrator {
     else if (!parseCount(misCounts_, counts_.innerCount))
       props.fail("misCounts", "must be \"correlated\", \"uncorrelated\" or a positive number, not \"" + misCounts_ +
                                   "\"");
+    configuredCount_ = counts_.innerCount;
+    configuredRatio_ = c.cacheRatio;
     if (autoSelect_) {
-      candidates_.push_back(pcbpt::Candidate{false, 1.0});
-      std::istringstream list(autoCounts_);
-      std::string item;
-      while (std::getline(list, item, ',')) {
-        double count = 0.0;
-        if (!parseCount(item, count))
-          props.fail("autoCounts", "must be a comma-separated list of positive numbers, not \"" + autoCounts_ + "\"");
-        candidates_.push_back(pcbpt::Candidate{true, count});
-      }
-      if (candidates_.size() < 2) props.fail("autoCounts", "must name at least one count");
+      // Every count of autoCounts with each ratio of {cacheRatio} and autoCacheRatios.
+      std::vector<double> counts, ratios{c.cacheRatio};
+      if (!parseList(autoCounts_, counts))
+        props.fail("autoCounts", "must be a comma-separated list of positive numbers, not \"" + autoCounts_ + "\"");
+      std::vector<double> more;
+      if (!parseList(autoCacheRatios_, more) || std::any_of(more.begin(), more.end(), [](double r) { return r > 1.0; }))
+        props.fail("autoCacheRatios", "must be a comma-separated list of numbers in (0, 1], not \"" +
+                                          autoCacheRatios_ + "\"");
+      for (double r : more)
+        if (std::find(ratios.begin(), ratios.end(), r) == ratios.end()) ratios.push_back(r);
       // With `inner`, autoSelect keeps bdpt's weights (count one): the inner-path image is then
       // the same integral as bdpt's, which is what the inner-path comparisons need.
       if (options_.innerOnly) {
-        candidates_ = {pcbpt::Candidate{false, 1.0}, pcbpt::Candidate{true, 1.0}};
+        counts = {1.0};
         autoCounts_ = "1";
       }
+      candidates_.push_back(pcbpt::Candidate{false, 1.0, c.cacheRatio});
+      for (double r : ratios)
+        for (double count : counts) candidates_.push_back(pcbpt::Candidate{true, count, r});
     }
     if (pilotPasses_ < 2) props.fail("pilotPasses", "must be at least 2 (a variance needs two passes)");
     if (pilotStep_ < 1) props.fail("pilotStep", "must be at least 1");
@@ -99,6 +105,8 @@ class ProbabilisticConnections final : public Integrator {
     saidWhy_ = false;
     totals_ = Totals{};
     useCache_ = true;
+    counts_.innerCount = configuredCount_;
+    settings_.cacheRatio = configuredRatio_;
     choice_.clear();
     if (autoSelect_ && options_.maxLength() >= 3) choose(scene, prototype);
   }
@@ -174,7 +182,7 @@ class ProbabilisticConnections final : public Integrator {
     runStrategies(scene, paths, raster, sampler, options_, cached ? StrategySet::Boundary : StrategySet::All, mis,
                   recorder);
     recorder.setPart(PartCache);
-    if (cached) connectThroughCache(scene, paths, raster, sampler, mis, recorder);
+    if (cached) connector().connect(scene, paths, raster, sampler, mis, recorder);
     sink.add(raster, recorder.pixelValue());
   }
 
@@ -192,6 +200,7 @@ class ProbabilisticConnections final : public Integrator {
                        {"autoSelect", autoSelect_ ? "true" : "false"}});
     if (autoSelect_)
       p.insert(p.end(), {{"autoCounts", autoCounts_},
+                         {"autoCacheRatios", autoCacheRatios_},
                          {"pilotPasses", std::to_string(pilotPasses_)},
                          {"pilotStep", std::to_string(pilotStep_)}});
     return p;
@@ -207,7 +216,7 @@ class ProbabilisticConnections final : public Integrator {
        << ", interpolation=" << cache::interpolationName(settings_.interpolation)
        << ", misCounts=" << misCounts_ << (settings_.streamShadowRays ? "" : ", streamShadowRays=false");
     if (autoSelect_)
-      os << ", autoSelect, autoCounts=" << autoCounts_ << ", pilotPasses=" << pilotPasses_ << ", pilotStep=" << pilotStep_;
+      os << ", autoSelect, autoCounts=" << autoCounts_ << ", autoCacheRatios=" << autoCacheRatios_ << ", pilotPasses=" << pilotPasses_ << ", pilotStep=" << pilotStep_;
     os << "]";
     return os.str();
   }
@@ -219,85 +228,24 @@ class ProbabilisticConnections final : public Integrator {
     logInfo("pcbpt: " + why + "; such passes use the bdpt strategies alone, without the importance cache");
   }
 
-  // Algorithm 4.2: K probabilistic connections at every sensor vertex z_{t-1}, t >= 2. The
-  // draws of one vertex are made first and their shadow rays, which all end at z_{t-1}, traced
-  // together as one Embree stream query (in chunks of up to ConnectionChunk); the random numbers
-  // are those of one connection after the other.
-  void connectThroughCache(const Scene& scene, const bidir::Subpaths& paths, const Point2& raster, Sampler& sampler,
-                           bidir::MisPath& mis, bidir::StrategyRecorder& out, pcbpt::PilotWork* work = nullptr) const {
-    const cache::EmitterPool& pool = cache_.pool();
-    const int maxLength = options_.maxLength();
-    const double norm = 1.0 / (double(connections_) * double(settings_.emitterPaths));
-    size_t rows[cache::MaxNeighbours];
-    double weights[cache::MaxNeighbours];
-    struct Draw {
-      size_t j;   // pool index
-      int times;  // how often this chunk drew it
-      bool live;  // a connection with a non-zero value that needs its shadow ray
-      const bidir::PathVertex* y;
-      int s;
-      double q;
-      bidir::PendingConnection c;
-    };
-    Draw draws[ConnectionChunk];
-    Ray rays[ConnectionChunk];
-    uint8_t blocked[ConnectionChunk];
-    for (int t = 2; t <= paths.nz && t + 1 <= maxLength; ++t) {
-      const bidir::PathVertex& C = paths.z[t - 1];
-      if (!bidir::canScatterSmoothly(C)) continue;
-      const cache::ConnectionMixture q = cache_.mixtureAt(C.p(), cache::arrivalNormal(C), rows, weights);
-      for (int first = 0; first < connections_; first += ConnectionChunk) {
-        const int chunk = std::min(ConnectionChunk, connections_ - first);
-        // 48 random bits a draw: the search resolves probabilities far below one float's 2^-24.
-        double xi[ConnectionChunk], qs[ConnectionChunk];
-        size_t picked[ConnectionChunk];
-        for (int k = 0; k < chunk; ++k) xi[k] = double(sampler.next1D()) + double(sampler.next1D()) * 0x1p-24;
-        q.sample(xi, chunk, picked, qs);
-        // A pool vertex drawn again in the same chunk is the same connection with the same
-        // value, visibility and MIS weight (27% of the draws on veach-ajar, 46% on the dining
-        // room): made once, it counts as many times as it was drawn.
-        int n = 0;
-        for (int k = 0; k < chunk; ++k) {
-          int seen = 0;
-          while (seen < n && draws[seen].j != picked[k]) ++seen;
-          if (seen < n) {
-            ++draws[seen].times;
-            continue;
-          }
-          Draw& d = draws[n];
-          d.j = picked[k];
-          d.times = 1;
-          d.q = qs[k];
-          const cache::PoolVertex& v = pool.vertex(picked[k]);
-          d.s = int(v.s);
-          d.y = pool.path(v.path);
-          d.live = d.s + t - 1 <= maxLength && bidir::prepareConnection(d.y, d.s, paths.z, t, d.c);
-          ++n;
-        }
-        if (work) {
-          work->cacheDraws.fetch_add(uint64_t(chunk), std::memory_order_relaxed);
-          work->cacheConnections.fetch_add(uint64_t(n), std::memory_order_relaxed);
-        }
-        int nRays = 0;
-        for (int i = 0; i < n; ++i)
-          if (draws[i].live) rays[nRays++] = draws[i].c.shadow;
-        scene.occluded(rays, size_t(nRays), blocked);
-        for (int i = 0, r = 0; i < n; ++i) {
-          if (!draws[i].live || blocked[r++]) continue;
-          const Draw& d = draws[i];
-          bidir::buildMisPath(scene, d.y, d.s, paths.z, t, d.c, mis);
-          out.record(d.s, t, d.c.value * float(double(d.times) * norm / d.q), mis, raster, false);
-        }
-      }
-    }
-  }
-
-  static constexpr int ConnectionChunk = 16;
 
   static std::string numberText(double v) {
     std::ostringstream os;
     os << v;
     return os.str();
+  }
+
+  // A comma-separated list of positive finite numbers, at least one.
+  static bool parseList(const std::string& text, std::vector<double>& out) {
+    std::istringstream list(text);
+    std::string item;
+    out.clear();
+    while (std::getline(list, item, ',')) {
+      double v = 0.0;
+      if (!parseCount(item, v)) return false;
+      out.push_back(v);
+    }
+    return !out.empty() && text.back() != ',';
   }
 
   static bool parseCount(const std::string& text, double& out) {
@@ -308,130 +256,27 @@ class ProbabilisticConnections final : public Integrator {
     return true;
   }
 
-  // The pilot's own sample streams: pass numbers no render reaches (one pass a second would
-  // take 68 years to get there), so the pilot is independent of every pass of the image.
-  static uint32_t pilotPass(int p) { return 0xFFFFFFFFu - uint32_t(p); }
-
   // autoSelect: the pilot passes (pilot.h), then the candidate with the least variance x cost.
   void choose(const Scene& scene, const Sampler& prototype) {
     const auto start = Clock::now();
-    const Film& film = scene.sensor().film();
-    pcbpt::PilotTally tally(film.cropOffset(), film.cropSize(), pilotStep_, candidates_.size());
-    const double pixelScale = double(film.cropSize().x) * film.cropSize().y / double(tally.pixelCount());
-    const float splatScale = float(double(film.lightImageScale()) * pixelScale);
-    const pcbpt::CostModel model;
-    std::vector<double> cost(candidates_.size(), 0.0);
-    // The work of one full pass, averaged over the pilot passes: boundary rays, bdpt's inner
-    // rays and connections, the cache's connection rays, draws and connections, its build's rays,
-    // row entries and records.
-    double split[9] = {};
-    tbb::enumerable_thread_specific<std::unique_ptr<Sampler>> samplers([&] { return prototype.clone(); });
-    tbb::enumerable_thread_specific<pcbpt::PilotObserver> observers(
-        [&] { return pcbpt::PilotObserver(tally, candidates_, options_, splatScale); });
-    for (int p = 0; p < pilotPasses_; ++p) {
-      const uint32_t pass = pilotPass(p);
-      const Counters before = totalCounters();
-      cache_.build(scene, prototype, pass, settings_);
-      const Counters after = totalCounters();
-      const cache::CacheStats& st = cache_.stats();
-      const bool usable = cache_.usable();
-      const pcbpt::CostModel& m = model;
-      const double buildRays = double(after.rays - before.rays + after.shadowRays - before.shadowRays);
-      const double build = m.buildRay * buildRays + m.rowEntry * double(st.records) * double(st.poolVertices);
-      pcbpt::PilotWork work;
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, tally.pixelCount(), 16), [&](const tbb::blocked_range<size_t>& r) {
-        setRenderFloatMode();
-        Sampler& sampler = *samplers.local();
-        pcbpt::PilotObserver& observer = observers.local();
-        for (size_t i = r.begin(); i != r.end(); ++i) {
-          sampler.startPixelSample(tally.pixel(i), pass);
-          pilotSample(scene, i, tally.pixel(i), sampler, observer, usable, work);
-        }
-      });
-      tally.endPass();
-      auto rays = [](const std::atomic<uint64_t>& a) { return double(a.load()); };
-      const double boundary = rays(work.boundaryRays);
-      const double bdptInner = m.connectionRay * rays(work.innerRays);
-      const double cached = m.connectionRay * rays(work.cacheRays) + m.draw * rays(work.cacheDraws);
-      const double parts[9] = {pixelScale * rays(work.boundaryRays),     pixelScale * rays(work.innerRays),
-                               pixelScale * rays(work.innerConnections), pixelScale * rays(work.cacheRays),
-                               pixelScale * rays(work.cacheDraws),       pixelScale * rays(work.cacheConnections),
-                               buildRays,
-                               double(st.records) * double(st.poolVertices), double(st.records)};
-      for (int k = 0; k < 9; ++k) split[k] += parts[k] / double(pilotPasses_);
-      for (size_t c = 0; c < candidates_.size(); ++c)
-        cost[c] += candidates_[c].cache && usable ? pixelScale * (boundary + cached) + build
-                                                  : pixelScale * (boundary + bdptInner);
-    }
-    cache_.clear();
-    // The least variance x cost; the candidates' order (bdpt first) settles ties.
-    size_t best = 0;
-    double bestEfficiency = 0.0;
-    std::ostringstream report;
-    for (size_t c = 0; c < candidates_.size(); ++c) {
-      const double mean = tally.mean(c);
-      const double relVariance = mean > 0.0 ? tally.variance(c) / (mean * mean) : 0.0;
-      const double passCost = cost[c] / double(pilotPasses_);
-      const double efficiency = relVariance * passCost;
-      if (c == 0 || efficiency < bestEfficiency) {
-        best = c;
-        bestEfficiency = efficiency;
-      }
-      report << (c ? "; " : "") << candidates_[c].label() << ": V " << relVariance << ", cost " << passCost;
-    }
-    const pcbpt::Candidate& chosen = candidates_[best];
+    const pcbpt::PilotOutcome outcome = pcbpt::runPilot(
+        scene, prototype, pcbpt::PilotSetup{options_, settings_, connections_, candidates_, pilotPasses_, pilotStep_});
+    const pcbpt::Candidate& chosen = candidates_[outcome.chosen];
     useCache_ = chosen.cache;
     counts_.innerCount = chosen.cache ? chosen.innerCount : 1.0;
+    if (chosen.cache) settings_.cacheRatio = chosen.cacheRatio;
     choice_ = chosen.label();
-    candidateReport_ = report.str();
-    std::ostringstream w;
-    w << "boundary rays " << split[0] << ", bdpt inner rays " << split[1] << ", bdpt inner connections " << split[2]
-      << ", cache connection rays " << split[3] << ", draws " << split[4] << ", cache connections " << split[5]
-      << ", cache build rays " << split[6] << ", row entries " << split[7] << ", records " << split[8];
-    workReport_ = w.str();
+    candidateReport_ = outcome.candidates;
+    workReport_ = outcome.work;
     pilotSeconds_ = std::chrono::duration<double>(Clock::now() - start).count();
     logInfo("pcbpt: autoSelect chose " + choice_ + " (" + std::to_string(pilotPasses_) + " pilot passes over " +
-            std::to_string(tally.pixelCount()) + " pixels; " + candidateReport_ + ")");
-    if (tally.clamped() > 0) logInfo("pcbpt: " + std::to_string(tally.clamped()) + " pilot values clamped");
+            std::to_string(outcome.pixels) + " pixels; " + candidateReport_ + ")");
+    if (outcome.clamped > 0) logInfo("pcbpt: " + std::to_string(outcome.clamped) + " pilot values clamped");
   }
 
-  // One pilot pixel sample: the pixel's own subpaths, bdpt's strategies (the boundary ones, then
-  // the inner ones) and the cache's connections, each phase's rays counted; what every candidate
-  // would have made of them goes to the tally through the observer.
-  void pilotSample(const Scene& scene, size_t index, const Vec2i& pixel, Sampler& sampler,
-                   pcbpt::PilotObserver& observer, bool usable, pcbpt::PilotWork& work) const {
-    using namespace bidir;
-    PathStorage& store = threadPathStorage();
-    Counters& counters = threadCounters();
-    auto raysNow = [&] { return counters.rays + counters.shadowRays; };
-    uint64_t mark = raysNow();
-    Point2 raster;
-    const Subpaths paths = traceSubpaths(scene, pixel, sampler, options_, store, raster);
-    MisPath mis{store.mis, 0};
-    ImageBlock noBlock;
-    SplatList splats;  // the observer reads the splats; nothing reaches a film
-    SampleSink sink(noBlock, splats, counters, 1.f);
-    StrategyRecorder recorder(options_, StrategyCounts{options_.lightImage, 1.0}, noImages_, sink, store.counts);
-    recorder.setObserver(&observer);
-    observer.begin(index, pcbpt::PilotObserver::Phase::Boundary, usable);
-    runStrategies(scene, paths, raster, sampler, options_, StrategySet::Boundary, mis, recorder);
-    work.boundaryRays.fetch_add(raysNow() - mark, std::memory_order_relaxed);
-    mark = raysNow();
-    observer.setPhase(pcbpt::PilotObserver::Phase::BdptInner);
-    runStrategies(scene, paths, raster, sampler, options_, StrategySet::Inner, mis, recorder);
-    work.innerRays.fetch_add(raysNow() - mark, std::memory_order_relaxed);
-    uint64_t innerConnections = 0;
-    for (int t = 2; t <= paths.nz; ++t)
-      if (paths.z[t - 1].kind == VertexKind::Surface)
-        innerConnections += uint64_t(std::max(0, std::min(paths.ny, options_.maxLength() - t + 1) - 1));
-    work.innerConnections.fetch_add(innerConnections, std::memory_order_relaxed);
-    if (!usable) return;
-    mark = raysNow();
-    observer.setPhase(pcbpt::PilotObserver::Phase::Cache);
-    connectThroughCache(scene, paths, raster, sampler, mis, recorder, &work);
-    work.cacheRays.fetch_add(raysNow() - mark, std::memory_order_relaxed);
+  pcbpt::CacheConnections connector() const {
+    return pcbpt::CacheConnections{cache_, options_, connections_, settings_.emitterPaths};
   }
-
   // The two part images of `strategies`: samples of the cache's connections, and of the
   // strategies bdpt makes the same way (all of them in a pass without a cache).
   static constexpr int PartCache = 0, PartBdpt = 1;
@@ -441,10 +286,11 @@ class ProbabilisticConnections final : public Integrator {
   int connections_ = 10;
   std::string misCounts_;
   bidir::StrategyCounts counts_;
-  bidir::StrategyImages images_, noImages_;
+  bidir::StrategyImages images_;
   // autoSelect (pilot.h): the candidates (bdpt first), the pilot's size, what it chose.
   bool autoSelect_ = false;
-  std::string autoCounts_;
+  std::string autoCounts_, autoCacheRatios_;
+  double configuredCount_ = 1.0, configuredRatio_ = 0.04;  // before autoSelect's choice
   int pilotPasses_ = 4, pilotStep_ = 4;
   std::vector<pcbpt::Candidate> candidates_;
   bool useCache_ = true;
@@ -483,5 +329,6 @@ LP_EXPORT_PLUGIN(integrator, "pcbpt", lp::ProbabilisticConnections,
                  "- autoSelect (boolean, false): pilot passes choose the most efficient of bdpt's strategies alone and the "
                  "cache with each count of autoCounts (least variance x cost)\n"
                  "- autoCounts (string, 1,4,16,64): the counts autoSelect tries\n"
+                 "- autoCacheRatios (string, 0.01): cache ratios autoSelect tries besides cacheRatio\n"
                  "- pilotPasses (integer, 4): autoSelect's pilot passes (at least 2; thrown away)\n"
                  "- pilotStep (integer, 4): the pilot renders every pilotStep-th pixel in x and y")

@@ -1,8 +1,15 @@
 #include "pilot.h"
+#include "core/bidir/path_storage.h"
+#include "core/float_mode.h"
 #include "core/integrator/integrator.h"
+#include "core/scene/scene.h"
+#include "core/stats.h"
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 namespace lp {
 namespace pcbpt {
@@ -17,7 +24,7 @@ constexpr double FixedLimit = 1073741824.0;
 std::string Candidate::label() const {
   if (!cache) return "bdpt";
   std::ostringstream os;
-  os << "cache, innerCount " << innerCount;
+  os << "cache, innerCount " << innerCount << ", cacheRatio " << cacheRatio;
   return os.str();
 }
 
@@ -85,6 +92,13 @@ PilotObserver::PilotObserver(PilotTally& tally, const std::vector<Candidate>& ca
     : tally_(tally), candidates_(candidates), options_(options), splatScale_(splatScale),
       counts_(2 * bidir::MaxSubpathVertices + 2) {}
 
+bool PilotObserver::usable(double ratio) const {
+  if (usable_)
+    for (const auto& [r, ok] : *usable_)
+      if (r == ratio) return ok;
+  return false;
+}
+
 void PilotObserver::observeAt(int s, int t, const Spectrum& value, const bidir::MisPath& mis, double,
                               const Point2& raster, bool splat) {
   const bool inner = s >= 2 && t >= 2;
@@ -105,12 +119,161 @@ void PilotObserver::observeAt(int s, int t, const Spectrum& value, const bidir::
     // connections the candidate without cache (every candidate in a pass whose cache is
     // unusable, which renders with bdpt's strategies); the cache's connections the others.
     bool takes = true;
-    if (phase_ == Phase::BdptInner) takes = !k.cache || !cacheUsable_;
-    else if (phase_ == Phase::Cache) takes = k.cache;
+    if (phase_ == Phase::BdptInner) takes = !k.cache || !usable(k.cacheRatio);
+    else if (phase_ == Phase::Cache) takes = k.cache && k.cacheRatio == cacheRatio_;
     if (!takes) continue;
     const double w = terms.weight(k.cache ? k.innerCount : 1.0, options_.heuristic);
     if (w > 0.0) tally_.add(size_t(pixel), c, lum * w);
   }
+}
+
+
+namespace {
+
+// The pilot's own sample streams: pass numbers no render reaches (at one pass a second it would
+// take 136 years to get there), so the pilot is independent of every pass of the image.
+uint32_t pilotPass(int p) { return 0xFFFFFFFFu - uint32_t(p); }
+
+// One pilot pixel sample: the pixel's own subpaths, bdpt's strategies (the boundary ones, then
+// the inner ones) and the cache's connections, each phase's rays counted; what every candidate
+// would have made of them goes to the tally through the observer.
+// `caches` holds one cache per distinct ratio (`ratios`), `work` one tally per cache.
+void pilotSample(const Scene& scene, const PilotSetup& setup, const std::vector<CacheConnections>& caches,
+                 const std::vector<double>& ratios, size_t index, const Vec2i& pixel, Sampler& sampler,
+                 PilotObserver& observer, const PilotObserver::Usable& usable, std::vector<PilotWork>& work) {
+  using namespace bidir;
+  const BidirOptions& options = setup.options;
+  PathStorage& store = threadPathStorage();
+  Counters& counters = threadCounters();
+  auto raysNow = [&] { return counters.rays + counters.shadowRays; };
+  uint64_t mark = raysNow();
+  Point2 raster;
+  const Subpaths paths = traceSubpaths(scene, pixel, sampler, options, store, raster);
+  MisPath mis{store.mis, 0};
+  ImageBlock noBlock;
+  SplatList splats;  // the observer reads the splats; nothing reaches a film
+  SampleSink sink(noBlock, splats, counters, 1.f);
+  static const StrategyImages noImages;
+  StrategyRecorder recorder(options, StrategyCounts{options.lightImage, 1.0}, noImages, sink, store.counts);
+  recorder.setObserver(&observer);
+  observer.begin(index, PilotObserver::Phase::Boundary, &usable);
+  runStrategies(scene, paths, raster, sampler, options, StrategySet::Boundary, mis, recorder);
+  work[0].boundaryRays.fetch_add(raysNow() - mark, std::memory_order_relaxed);
+  mark = raysNow();
+  observer.setPhase(PilotObserver::Phase::BdptInner);
+  runStrategies(scene, paths, raster, sampler, options, StrategySet::Inner, mis, recorder);
+  work[0].innerRays.fetch_add(raysNow() - mark, std::memory_order_relaxed);
+  uint64_t innerConnections = 0;
+  for (int t = 2; t <= paths.nz; ++t)
+    if (paths.z[t - 1].kind == VertexKind::Surface)
+      innerConnections += uint64_t(std::max(0, std::min(paths.ny, options.maxLength() - t + 1) - 1));
+  work[0].innerConnections.fetch_add(innerConnections, std::memory_order_relaxed);
+  observer.setPhase(PilotObserver::Phase::Cache);
+  for (size_t k = 0; k < caches.size(); ++k) {
+    if (!caches[k].importanceCache.usable()) continue;
+    mark = raysNow();
+    observer.setCacheRatio(ratios[k]);
+    caches[k].connect(scene, paths, raster, sampler, mis, recorder, &work[k]);
+    work[k].cacheRays.fetch_add(raysNow() - mark, std::memory_order_relaxed);
+  }
+}
+
+}  // namespace
+
+PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotSetup& setup) {
+  const std::vector<Candidate>& candidates = setup.candidates;
+  std::vector<double> ratios;
+  for (const Candidate& k : candidates)
+    if (k.cache && std::find(ratios.begin(), ratios.end(), k.cacheRatio) == ratios.end())
+      ratios.push_back(k.cacheRatio);
+  std::vector<cache::ImportanceCache> caches(ratios.size());
+  std::vector<CacheConnections> connectors;
+  for (const cache::ImportanceCache& c : caches)
+    connectors.push_back(CacheConnections{c, setup.options, setup.connections, setup.settings.emitterPaths});
+  const Film& film = scene.sensor().film();
+  PilotTally tally(film.cropOffset(), film.cropSize(), setup.step, candidates.size());
+  const double pixelScale = double(film.cropSize().x) * film.cropSize().y / double(tally.pixelCount());
+  const float splatScale = float(double(film.lightImageScale()) * pixelScale);
+  const CostModel m;
+  std::vector<double> cost(candidates.size(), 0.0);
+  // The work of one full pass with the first cache, averaged over the pilot passes: boundary
+  // rays, bdpt's inner rays and connections, the cache's connection rays, draws and
+  // connections, its build's rays, row entries and records.
+  double split[9] = {};
+  tbb::enumerable_thread_specific<std::unique_ptr<Sampler>> samplers([&] { return prototype.clone(); });
+  tbb::enumerable_thread_specific<PilotObserver> observers(
+      [&] { return PilotObserver(tally, candidates, setup.options, splatScale); });
+  for (int p = 0; p < setup.passes; ++p) {
+    const uint32_t pass = pilotPass(p);
+    std::vector<double> builds(caches.size(), 0.0), buildRays(caches.size(), 0.0), entries(caches.size(), 0.0);
+    PilotObserver::Usable usable;
+    for (size_t k = 0; k < caches.size(); ++k) {
+      cache::CacheSettings settings = setup.settings;
+      settings.cacheRatio = ratios[k];
+      const Counters before = totalCounters();
+      caches[k].build(scene, prototype, pass, settings);
+      const Counters after = totalCounters();
+      const cache::CacheStats& st = caches[k].stats();
+      usable.push_back({ratios[k], caches[k].usable()});
+      buildRays[k] = double(after.rays - before.rays + after.shadowRays - before.shadowRays);
+      entries[k] = double(st.records) * double(st.poolVertices);
+      builds[k] = m.buildRay * buildRays[k] + m.rowEntry * entries[k];
+    }
+    std::vector<PilotWork> work(std::max<size_t>(1, caches.size()));
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, tally.pixelCount(), 16), [&](const tbb::blocked_range<size_t>& r) {
+      setRenderFloatMode();
+      Sampler& sampler = *samplers.local();
+      PilotObserver& observer = observers.local();
+      for (size_t i = r.begin(); i != r.end(); ++i) {
+        sampler.startPixelSample(tally.pixel(i), pass);
+        pilotSample(scene, setup, connectors, ratios, i, tally.pixel(i), sampler, observer, usable, work);
+      }
+    });
+    tally.endPass();
+    auto count = [&](const std::atomic<uint64_t>& a) { return pixelScale * double(a.load()); };
+    const double boundary = count(work[0].boundaryRays);
+    const double bdptInner = m.connectionRay * count(work[0].innerRays);
+    if (!caches.empty()) {
+      const double parts[9] = {count(work[0].boundaryRays),  count(work[0].innerRays),
+                               count(work[0].innerConnections), count(work[0].cacheRays),
+                               count(work[0].cacheDraws),    count(work[0].cacheConnections),
+                               buildRays[0],                 entries[0],
+                               double(caches[0].stats().records)};
+      for (int k = 0; k < 9; ++k) split[k] += parts[k] / double(setup.passes);
+    }
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      const Candidate& cand = candidates[c];
+      const size_t k = cand.cache ? size_t(std::find(ratios.begin(), ratios.end(), cand.cacheRatio) - ratios.begin()) : 0;
+      const bool cached = cand.cache && caches[k].usable();
+      cost[c] += cached ? boundary + m.connectionRay * count(work[k].cacheRays) + m.draw * count(work[k].cacheDraws) +
+                              builds[k]
+                        : boundary + bdptInner;
+    }
+  }
+  // The least variance x cost; the candidates' order (bdpt first) settles ties.
+  PilotOutcome out;
+  double bestEfficiency = 0.0;
+  std::ostringstream report;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    const double mean = tally.mean(c);
+    const double relVariance = mean > 0.0 ? tally.variance(c) / (mean * mean) : 0.0;
+    const double passCost = cost[c] / double(setup.passes);
+    const double efficiency = relVariance * passCost;
+    if (c == 0 || efficiency < bestEfficiency) {
+      out.chosen = c;
+      bestEfficiency = efficiency;
+    }
+    report << (c ? "; " : "") << candidates[c].label() << ": V " << relVariance << ", cost " << passCost;
+  }
+  out.candidates = report.str();
+  std::ostringstream w;
+  w << "with cacheRatio " << (ratios.empty() ? 0.0 : ratios[0]) << ": boundary rays " << split[0] << ", bdpt inner rays " << split[1] << ", bdpt inner connections " << split[2]
+    << ", cache connection rays " << split[3] << ", draws " << split[4] << ", cache connections " << split[5]
+    << ", cache build rays " << split[6] << ", row entries " << split[7] << ", records " << split[8];
+  out.work = w.str();
+  out.pixels = tally.pixelCount();
+  out.clamped = tally.clamped();
+  return out;
 }
 
 }  // namespace pcbpt

@@ -13,13 +13,16 @@
 // their own and are discarded, so the choice is independent of every pass of the image, and each
 // of those passes is unbiased whichever candidate was chosen.
 #pragma once
+#include "cache_connections.h"
 #include "core/bidir/mis.h"
 #include "core/bidir/strategies.h"
+#include "core/cache/importance_cache.h"
 #include "core/math/vec.h"
 #include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lp {
@@ -28,6 +31,7 @@ namespace pcbpt {
 struct Candidate {
   bool cache = true;       // false: the bdpt strategies alone, no importance cache
   double innerCount = 1.0; // with the cache: c of the strategies s >= 2, t >= 2
+  double cacheRatio = 0.04;  // with the cache: its sensor paths per pass over the rendered pixels
   std::string label() const;
 };
 
@@ -90,12 +94,17 @@ class PilotTally {
 class PilotObserver final : public bidir::StrategyObserver {
  public:
   enum class Phase { Boundary, BdptInner, Cache };
+  // The cache phase of the cache built with this ratio (the candidates of the others skip it).
+  void setCacheRatio(double ratio) { cacheRatio_ = ratio; }
   PilotObserver(PilotTally& tally, const std::vector<Candidate>& candidates, const bidir::BidirOptions& options,
                 float splatScale);
-  void begin(size_t pixel, Phase phase, bool cacheUsable) {
+  // `usable`: per cache ratio of the pass, whether its cache can make connections (a pass
+  // whose cache cannot renders with bdpt's strategies).
+  using Usable = std::vector<std::pair<double, bool>>;
+  void begin(size_t pixel, Phase phase, const Usable* usable) {
     pixel_ = pixel;
     phase_ = phase;
-    cacheUsable_ = cacheUsable;
+    usable_ = usable;
   }
   void setPhase(Phase phase) { phase_ = phase; }
   void observeAt(int s, int t, const Spectrum& value, const bidir::MisPath& mis, double weight, const Point2& raster,
@@ -108,9 +117,32 @@ class PilotObserver final : public bidir::StrategyObserver {
   float splatScale_;
   size_t pixel_ = 0;
   Phase phase_ = Phase::Boundary;
-  bool cacheUsable_ = true;
+  const Usable* usable_ = nullptr;
+  double cacheRatio_ = 0.0;
+  bool usable(double ratio) const;
   std::vector<double> counts_;
 };
+
+// What the pilot needs of the integrator: the cache's settings but for its ratio, which each
+// candidate gives (one cache is built per distinct ratio and pilot pass).
+struct PilotSetup {
+  const bidir::BidirOptions& options;
+  const cache::CacheSettings& settings;
+  int connections = 10;  // K
+  const std::vector<Candidate>& candidates;  // bdpt first: ties go to it
+  int passes = 4, step = 4;
+};
+
+struct PilotOutcome {
+  size_t chosen = 0;      // index into the candidates
+  std::string candidates; // each candidate's relative variance of one pass and its cost
+  std::string work;       // what one pass traces and computes, per phase
+  size_t pixels = 0;
+  uint64_t clamped = 0;
+};
+
+// The pilot passes (their own sample streams: pass numbers no render reaches) and the choice.
+PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotSetup& setup);
 
 }  // namespace pcbpt
 }  // namespace lp

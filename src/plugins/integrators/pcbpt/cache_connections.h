@@ -1,0 +1,26 @@
+// pcbpt's probabilistic connections (the thesis's Algorithm 4.2): K connections at every sensor
+// vertex z_{t-1}, t >= 2, to cached emitter vertices drawn from the importance cache's mixture
+// q at that vertex, each adding w * f / (K * M * q(j) * p) (thesis, eq. 3.4).
+#pragma once
+#include "core/bidir/strategies.h"
+#include "core/cache/importance_cache.h"
+
+namespace lp {
+namespace pcbpt {
+
+struct PilotWork;
+
+struct CacheConnections {
+  const cache::ImportanceCache& importanceCache;
+  const bidir::BidirOptions& options;
+  int connections = 10;   // K
+  int emitterPaths = 100; // M
+
+  // The connections of one pixel sample's sensor subpath, each handed to `out` as strategy
+  // (s, t). `work`, when given, counts the draws and the distinct connections (pilot.h).
+  void connect(const Scene& scene, const bidir::Subpaths& paths, const Point2& raster, Sampler& sampler,
+               bidir::MisPath& mis, bidir::StrategyRecorder& out, PilotWork* work = nullptr) const;
+};
+
+}  // namespace pcbpt
+}  // namespace lp
