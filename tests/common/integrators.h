@@ -4,6 +4,7 @@
 #pragma once
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lptest {
@@ -16,18 +17,36 @@ struct IntegratorUnderTest {
   bool cameraSamplesOnly;
   // Whether the Mitsuba reference renders (label slow) run it.
   bool againstReferences = true;
+  // A variant of the plugin: its tests' name, and parameters set as -P name=value would.
+  std::string label = "";
+  std::vector<std::pair<std::string, std::string>> params = {};
+  std::string testName() const { return label.empty() ? name : label; }
 };
 
 inline const std::vector<IntegratorUnderTest>& integratorsUnderTest() {
   static const std::vector<IntegratorUnderTest> integrators = {
       {"path", true},
       {"bdpt", false},
-      {"pcbpt", false},
+      {"pcbpt", false},  // its defaults: autoSelect
+      // The thesis's pcbpt (counts one, cacheRatio 0.04), and the MIS count and cache ratio that
+      // autoSelect chooses on veach-ajar's bench file, on every scene (autoSelect itself renders
+      // exactly what it chooses: tests/regression/pcbpt).
+      {"pcbpt", false, true, "pcbpt_thesis", {{"autoSelect", "false"}}},
+      {"pcbpt", false, true, "pcbpt_count64", {{"autoSelect", "false"}, {"misCounts", "64"}, {"cacheRatio", "0.01"}}},
   };
   return integrators;
 }
 
+// The plugins alone, without their variants: for the tests whose scenes do not exercise what
+// a variant changes, so that CI does not render them twice.
+inline std::vector<IntegratorUnderTest> pluginsUnderTest() {
+  std::vector<IntegratorUnderTest> out;
+  for (const IntegratorUnderTest& i : integratorsUnderTest())
+    if (i.label.empty()) out.push_back(i);
+  return out;
+}
+
 // For GoogleTest's names of parameterised cases.
-inline std::ostream& operator<<(std::ostream& os, const IntegratorUnderTest& i) { return os << i.name; }
+inline std::ostream& operator<<(std::ostream& os, const IntegratorUnderTest& i) { return os << i.testName(); }
 
 }  // namespace lptest

@@ -26,6 +26,7 @@ struct RenderRequest {
   uint32_t spp = 16;
   uint64_t seed = 0;
   int threads = 2;
+  std::vector<std::pair<std::string, std::string>> params;  // the integrator's, as -P sets them
 };
 
 // lp::render, and a (non-fatal) test failure naming `what` if any sample was NaN, Inf or negative.
@@ -46,6 +47,7 @@ inline std::shared_ptr<lp::Scene> loadRequestScene(const RenderRequest& r) {
   lp::XmlNodePtr root = lp::parseSceneFile(r.scene, r.defines);
   lp::app::overrideIntegrator(*root, r.integrator);
   lp::app::addDefaultIntegrator(*root);
+  for (const auto& [name, value] : r.params) lp::app::setIntegratorParameter(*root, name, value);
   std::shared_ptr<lp::Scene> scene = lp::buildScene(root);
   scene->sensor().sampler().setSampleCount(int(r.spp));
   return scene;

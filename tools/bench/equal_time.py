@@ -70,6 +70,7 @@ SWEEP = [("pcbpt-M30", ["emitterPaths=30"]), ("pcbpt-M300", ["emitterPaths=300"]
          ("pcbpt-normal", ["interpolation=normal"]),
          ("pcbpt-c4", ["misCounts=4"]), ("pcbpt-c16", ["misCounts=16"]), ("pcbpt-c64", ["misCounts=64"]),
          ("pcbpt-uncorrelated", ["misCounts=uncorrelated"]), ("pcbpt-auto", ["autoSelect=true"]),
+         ("pcbpt-thesis", ["autoSelect=false"]),
          ("pcbpt-c64-K3", ["misCounts=64", "connections=3"]), ("pcbpt-c64-K5", ["misCounts=64", "connections=5"]),
          ("pcbpt-c64-M30", ["misCounts=64", "emitterPaths=30"]),
          ("pcbpt-c64-M50-K5", ["misCounts=64", "emitterPaths=50", "connections=5"]),
@@ -434,18 +435,19 @@ def write_sweep(out, scenes, table, budget, args, measured, wall):
              "- analysis of renders kept by an earlier run (--reuse; the EXRs do not record the commit that made them)",
              "- budget: %g s per render, %d seeds per setting and mode, threads: %s; errors as in table.md" % (
                  budget, args.seeds, args.threads or "all"), "",
-             "E_B/E: bdpt's nRMSE over the setting's (above 1: better than bdpt); spp: passes reached.", "",
-             "| scene | setting | nRMSE all | E_B/E all | E_B/E by relMSE, all | nRMSE inner | E_B/E inner | spp |",
-             "|---|---|---|---|---|---|---|---|"]
+             "E_B/E: bdpt's nRMSE over the setting's (above 1: better than bdpt); spp: passes reached (two seeds' "
+             "mean); pass cost: bdpt's spp over the setting's.", "",
+             "| scene | setting | nRMSE all | E_B/E all | E_B/E by relMSE, all | nRMSE inner | E_B/E inner | spp | pass cost in bdpt passes |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for scene in scenes:
         b, bi = table[(scene, "all", "bdpt")], table[(scene, "inner", "bdpt")]
         for label in INTEGRATORS["all"]:
             a, i = table[(scene, "all", label)], table.get((scene, "inner", label))
-            name = label if label != "pcbpt" else "pcbpt (M 100, K 10, u 0.25)"
+            name = label if label != "pcbpt" else "pcbpt (its defaults)"
             inner = "%.4f | %.2f" % (i[0], ratio(bi[0], i[0])) if i else "- | -"
-            lines.append("| %s | %s | %.4f | %.2f | %.2f | %s | %d |" % (
+            lines.append("| %s | %s | %.4f | %.2f | %.2f | %s | %d | %.2f |" % (
                 scene, name, a[0], ratio(b[0], a[0]), ratio(math.sqrt(max(b[1], 0.0)), math.sqrt(max(a[1], 0.0))),
-                inner, a[3]))
+                inner, a[3], ratio(b[3], a[3])))
     with open(os.path.join(out, args.sweep_file), "w") as f:
         f.write("\n".join(lines) + "\n")
 
@@ -461,8 +463,10 @@ def write_table(out, scenes, table, checks, budget, checkpoints, args, measured,
              "- budget: %g s per render (scene loading not counted), checkpoints %s s, %d seeds per integrator and mode, "
              "threads: %s" % (budget, ", ".join("%g" % c for c in checkpoints), args.seeds, args.threads or "all"),
              "- settings: the bench files' (resolution, maxDepth), as each integrator's EXR header says (table below); "
-             "pcbpt as the thesis (M = 100, K = 10, C = 0.04 W H, 6 neighbours) plus the uniform share 0.25 that "
-             "an unbiased result needs (the thesis had none)",
+             "pcbpt at its defaults: the thesis's cache (M = 100, K = 10, C = 0.04 W H, 6 neighbours) plus the "
+             "uniform share 0.25 that an unbiased result needs (the thesis had none), and autoSelect, which chooses "
+             "per scene the MIS count, the cache ratio or no cache (below; docs/pcbpt.md); `-P autoSelect=false` "
+             "is the thesis's pcbpt",
              "- error: nRMSE against the reference less its own noise where one exists (all paths), else from the two "
              "renders (inner paths; the White Room slit); docs/benchmark.md. Scaled to exactly the budget "
              "(x sqrt(seconds / budget)), since whole passes overrun it by different amounts", "",
@@ -525,6 +529,13 @@ def write_table(out, scenes, table, checks, budget, checkpoints, args, measured,
             lines.append("| %s | %d | %s | %s | %s | %.1f |" % (
                 scene, n, " | ".join(per), a.get("lightpath.stats.cacheRecordsPerPass", "?"),
                 a.get("lightpath.stats.poolVerticesPerPass", "?"), float(a.get("lightpath.stats.cacheMemoryMB", "nan"))))
+    chosen = [(scene, stats[scene].get("lightpath.stats.autoChoice")) for scene in scenes if stats.get(scene)]
+    if any(choice for _, choice in chosen):
+        lines += ["", "What pcbpt's autoSelect chose (its first all-path render's EXR header; docs/pcbpt.md):", "",
+                  "| scene | choice | pilot seconds |", "|---|---|---|"]
+        for scene, choice in chosen:
+            lines.append("| %s | %s | %s |" % (scene, choice or "-",
+                                                stats[scene].get("lightpath.stats.secondsPilot", "-")))
     lines += ["", "The thesis's Table 5.1 (nRMSE; its own equal-time renders in Mitsuba 0.6):", "",
               "| scene | BDPT | PCBPT | E_B/E_P | BDPT inner | PCBPT inner | E_B/E_P inner |", "|---|---|---|---|---|---|---|"]
     for scene, (name, a, i) in THESIS.items():

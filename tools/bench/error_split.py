@@ -99,7 +99,7 @@ def main():
     ap.add_argument("--shared", default=os.path.join(et.ROOT, "..", "shared"), help="the shared folder")
     ap.add_argument("--threads", type=int, default=0, help="render threads (default: all cores)")
     ap.add_argument("--pcbpt-param", action="append", default=[], metavar="NAME=VALUE",
-                    help="a parameter of pcbpt's renders (repeatable), e.g. misCounts=64")
+                    help="a parameter of pcbpt's renders (repeatable), e.g. misCounts=64; autoSelect=false unless given")
     args = ap.parse_args()
     measured = et.commit()
     started = datetime.datetime.now()
@@ -107,6 +107,10 @@ def main():
     unknown = [s for s in scenes if s not in et.SCENES]
     if unknown:
         et.fail("unknown scene %s (have: %s)" % (", ".join(unknown), ", ".join(et.SCENES)))
+    # The split needs the cache's part: pcbpt without autoSelect (which may choose no cache),
+    # unless the parameters say otherwise.
+    if not any(p.startswith("autoSelect=") for p in args.pcbpt_param):
+        args.pcbpt_param.append("autoSelect=false")
     spp = {"bdpt": 8, "pcbpt": 4} if args.quick else {"bdpt": args.spp_bdpt, "pcbpt": args.spp_pcbpt}
     if min(spp.values()) < 1:
         et.fail("--spp-bdpt and --spp-pcbpt must be at least 1")

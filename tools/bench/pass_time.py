@@ -13,7 +13,8 @@ pcbpt's time split per pass (emitter paths, cache paths, CDF build, pixels) and 
 
 Defaults: every bench.xml of ../shared/scenes plus living-room-2/bench-slit.xml, 4 spp, 3 rounds,
 all cores, the bench files' own resolution; pcbpt at its defaults (M = 100, K = 10,
-C = 0.04 W H, 6 neighbours).
+C = 0.04 W H, 6 neighbours) without autoSelect (which may choose no cache: this measures the
+cache's pass).
 """
 import argparse
 import os
@@ -52,6 +53,8 @@ def render(exe, scene, integrator, spp, threads, defines, out_dir):
         cmd[1:1] = ["-p", str(threads)]
     for d in defines:
         cmd[1:1] = ["-D", d]
+    if integrator == "pcbpt":
+        cmd[1:1] = ["-P", "autoSelect=false"]
     run = subprocess.run(cmd, capture_output=True, text=True)
     if run.returncode != 0:
         sys.exit("pass_time: %s failed (exit %d):\n%s" % (" ".join(cmd), run.returncode, run.stderr[-2000:]))

@@ -51,6 +51,7 @@ TEST_P(Furnace, ConvergesToTheNeumannSeries) {
   lptest::RenderRequest r;
   r.scene = lptest::sourceDir() + "/scenes/furnace/scene.xml";
   r.integrator = integrator.name;
+  r.params = integrator.params;
   r.defines = {{"albedo", std::to_string(c.albedo)}, {"Le", std::to_string(c.Le)},
                {"maxDepth", std::to_string(c.maxDepth)}};
   r.spp = 256;
@@ -81,7 +82,7 @@ INSTANTIATE_TEST_SUITE_P(Integrators, Furnace,
                          ::testing::Combine(::testing::ValuesIn(lptest::integratorsUnderTest()),
                                             ::testing::ValuesIn(furnaceCases())),
                          [](const ::testing::TestParamInfo<FurnaceParam>& info) {
-                           return std::get<0>(info.param).name + "_" + std::get<1>(info.param).name;
+                           return std::get<0>(info.param).testName() + "_" + std::get<1>(info.param).name;
                          });
 
 }  // namespace

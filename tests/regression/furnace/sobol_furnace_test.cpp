@@ -19,10 +19,12 @@
 
 namespace {
 
-lptest::RenderRequest sobolFurnace(const std::string& integrator, int maxDepth, int threads, uint32_t spp = 256) {
+lptest::RenderRequest sobolFurnace(const lptest::IntegratorUnderTest& integrator, int maxDepth, int threads,
+                                   uint32_t spp = 256) {
   lptest::RenderRequest r;
   r.scene = lptest::sourceDir() + "/scenes/furnace/scene.xml";
-  r.integrator = integrator;
+  r.integrator = integrator.name;
+  r.params = integrator.params;
   r.defines = {{"sampler", "sobol"}, {"albedo", "0.5"}, {"Le", "1"}, {"maxDepth", std::to_string(maxDepth)}};
   r.spp = spp;
   r.seed = 7;
@@ -33,9 +35,9 @@ lptest::RenderRequest sobolFurnace(const std::string& integrator, int maxDepth, 
 class SobolFurnace : public ::testing::TestWithParam<lptest::IntegratorUnderTest> {};
 
 TEST_P(SobolFurnace, ConvergesToTheNeumannSeries) {
-  const std::string integrator = GetParam().name;
+  const std::string integrator = GetParam().testName();
   for (int maxDepth : {-1, 3}) {
-    const lp::RenderResult result = lptest::renderScene(sobolFurnace(integrator, maxDepth, 2));
+    const lp::RenderResult result = lptest::renderScene(sobolFurnace(GetParam(), maxDepth, 2));
     const double expected = maxDepth < 0 ? 2.0 : (1.0 - std::pow(0.5, maxDepth)) / 0.5;
     const lptest::MeanAndError s = lptest::pixelMeanAndError(result.image, 0);
     std::cout << integrator << " sobol, maxDepth " << maxDepth << ": mean " << s.mean << " +- " << s.standardError
@@ -49,8 +51,7 @@ TEST_P(SobolFurnace, ConvergesToTheNeumannSeries) {
 // 96 x 96 pixels are nine 32-pixel tiles, so two threads share the work (the furnace's 32 x 32
 // is a single tile, which one thread renders whatever the count).
 TEST_P(SobolFurnace, ThreadCountDoesNotChangePixels) {
-  const std::string integrator = GetParam().name;
-  lptest::RenderRequest r = sobolFurnace(integrator, -1, 1, 4);
+  lptest::RenderRequest r = sobolFurnace(GetParam(), -1, 1, 4);
   r.defines["width"] = r.defines["height"] = "96";
   const lp::Image one = lptest::renderImage(r);
   r.threads = 2;
@@ -60,6 +61,6 @@ TEST_P(SobolFurnace, ThreadCountDoesNotChangePixels) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, SobolFurnace, ::testing::ValuesIn(lptest::integratorsUnderTest()),
-                         [](const ::testing::TestParamInfo<lptest::IntegratorUnderTest>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<lptest::IntegratorUnderTest>& info) { return info.param.testName(); });
 
 }  // namespace

@@ -301,6 +301,7 @@ TEST_P(AnalyticLights, EveryPixelAgreesWithTheClosedForm) {
   lptest::RenderRequest r;
   r.scene = file;
   r.integrator = integrator.name;
+  r.params = integrator.params;
   r.spp = 128;
   r.seed = 3;
   const lp::Image img = lptest::renderImage(r);
@@ -321,7 +322,7 @@ TEST_P(AnalyticLights, EveryPixelAgreesWithTheClosedForm) {
   const std::vector<size_t> dimmer(lit.begin(), lit.begin() + std::ptrdiff_t(lit.size() / 2)),
       brighter(lit.begin() + std::ptrdiff_t(lit.size() / 2), lit.end());
 
-  std::cout << integrator.name << " " << c.name << ", " << lit.size() << " lit pixels:";
+  std::cout << integrator.testName() << " " << c.name << ", " << lit.size() << " lit pixels:";
   for (int ch = 0; ch < 3; ++ch) {
     const Agreement all = agreement(img, exact, ch, lit), dim = agreement(img, exact, ch, dimmer),
                     bright = agreement(img, exact, ch, brighter), scaled = agreement(img, exact, ch, lit, 1.02);
@@ -337,10 +338,10 @@ TEST_P(AnalyticLights, EveryPixelAgreesWithTheClosedForm) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, AnalyticLights,
-                         ::testing::Combine(::testing::ValuesIn(lptest::integratorsUnderTest()),
+                         ::testing::Combine(::testing::ValuesIn(lptest::pluginsUnderTest()),
                                             ::testing::ValuesIn(lightCases())),
                          [](const ::testing::TestParamInfo<LightParam>& info) {
-                           return std::get<0>(info.param).name + "_" + std::get<1>(info.param).name;
+                           return std::get<0>(info.param).testName() + "_" + std::get<1>(info.param).name;
                          });
 
 }  // namespace

@@ -93,7 +93,7 @@ std::string cornell() { return lptest::sourceDir() + "/scenes/cornell-box/scene.
 TEST(PcbptIntegrator, TheUniformShareKeepsACacheThatMissesARegionUnbiased) {
   const Defines d{{"width", "48"}, {"height", "48"}};
   const std::string inner = R"(<boolean name="inner" value="true"/>)";
-  const std::string sparse = inner + R"(<float name="cacheRatio" value="0.0005"/>)";
+  const std::string sparse = inner + R"(<float name="cacheRatio" value="0.0005"/><boolean name="autoSelect" value="false"/>)";
   const Image b1 = renderFile("bdpt", strip(), d, inner, 128, 11).image;
   const Image b2 = renderFile("bdpt", strip(), d, inner, 128, 12).image;
   auto pcbpt = [&](const std::string& u, uint64_t seed) {
@@ -114,8 +114,9 @@ TEST(PcbptIntegrator, InnerPathsEqualBdptsInnerPaths) {
   const std::string inner = R"(<boolean name="inner" value="true"/>)";
   const Image b1 = renderFile("bdpt", cornell(), d, inner, 128, 21).image;
   const Image b2 = renderFile("bdpt", cornell(), d, inner, 128, 22).image;
-  const Image p1 = renderFile("pcbpt", cornell(), d, inner, 64, 1).image;
-  const Image p2 = renderFile("pcbpt", cornell(), d, inner, 64, 2).image;
+  const std::string cache = inner + R"(<boolean name="autoSelect" value="false"/>)";  // the cache's inner paths
+  const Image p1 = renderFile("pcbpt", cornell(), d, cache, 64, 1).image;
+  const Image p2 = renderFile("pcbpt", cornell(), d, cache, 64, 2).image;
   const Agreement r = compare(p1, p2, b1, b2);
   EXPECT_TRUE(r.pass) << r.report;
   // The test can see a 3% error in the inner paths.
@@ -136,14 +137,19 @@ TEST(PcbptIntegrator, FurnaceGivesItsExactValueWithExtremeSettings) {
       R"(<integer name="knn" value="32"/><float name="cacheRatio" value="0.002"/>)",
       R"(<string name="misCounts" value="uncorrelated"/>)",
       R"(<string name="misCounts" value="16"/>)",
-      R"(<boolean name="autoSelect" value="true"/>)",
+      R"(<integer name="misCounts" value="64"/><float name="cacheRatio" value="0.01"/>)",
+      R"(<boolean name="autoSelect" value="false"/>)",
       R"(<boolean name="recordBsdf" value="true"/>)",
       R"(<string name="interpolation" value="distance"/>)",
       R"(<string name="interpolation" value="normal"/>)",
       R"(<boolean name="lightImage" value="false"/><boolean name="sampleDirect" value="false"/>)",
   };
   for (const std::string& params : variants) {
-    const Image img = renderFile("pcbpt", furnace(), {{"width", "24"}, {"height", "24"}}, params, 96, 1).image;
+    // Every variant but the default (autoSelect) and its own with the settings it names.
+    const std::string all = params.empty() || params.find("autoSelect") != std::string::npos
+                                ? params
+                                : params + R"(<boolean name="autoSelect" value="false"/>)";
+    const Image img = renderFile("pcbpt", furnace(), {{"width", "24"}, {"height", "24"}}, all, 96, 1).image;
     const lptest::MeanAndError m = lptest::pixelMeanAndError(img, 1);
     EXPECT_GT(m.standardError, 0.0);
     EXPECT_LT(m.standardError, 0.01) << params;  // a 2% error cannot hide in the noise
@@ -166,19 +172,16 @@ TEST(PcbptIntegrator, TheImageDoesNotDependOnTheThreadCount) {
 // it falls. The two scenes make the pilot choose each way (pinned: the choice is deterministic
 // for a seed): the Cornell box, where the cache cannot pay for itself, and veach-ajar, where
 // the light comes through the door gap; the choice is also the same for 1 and 2 threads.
-TEST(PcbptIntegrator, AutoSelectRendersExactlyWhatItChose) {
-  LP_REQUIRE_SHARED();
+namespace {
+struct AutoCase {
+  std::string scene;
+  Defines defines;
+  std::string expected;
+};
+
+void expectAutoSelectRendersWhatItChose(const AutoCase& c) {
   const std::string autoSelect = R"(<boolean name="autoSelect" value="true"/>)";
-  struct Case {
-    std::string scene;
-    Defines defines;
-    std::string expected;
-  };
-  const std::vector<Case> cases = {
-      {cornell(), {{"width", "32"}, {"height", "32"}, {"maxDepth", "6"}}, "bdpt"},
-      {lptest::sharedDir() + "/scenes/veach-ajar/bench.xml", {{"width", "64"}, {"height", "36"}}, "cache, innerCount 64, cacheRatio 0.04"},
-  };
-  for (const Case& c : cases) {
+  {
     const Rendered chosen = renderFile("pcbpt", c.scene, c.defines, autoSelect, 4, 7);
     EXPECT_EQ(chosen.autoChoice, c.expected) << c.scene;
     const Rendered oneThread = renderFile("pcbpt", c.scene, c.defines, autoSelect, 4, 7, 1);
@@ -196,11 +199,24 @@ TEST(PcbptIntegrator, AutoSelectRendersExactlyWhatItChose) {
     }
     const Rendered fixed = bdpt ? renderFile("bdpt", c.scene, c.defines, "", 4, 7)
                                 : renderFile("pcbpt", c.scene, c.defines,
+                                             "<boolean name=\"autoSelect\" value=\"false\"/>"
                                              "<string name=\"misCounts\" value=\"" + count +
                                                  "\"/><float name=\"cacheRatio\" value=\"" + ratio + "\"/>",
                                              4, 7);
     EXPECT_EQ(chosen.image.pixels, fixed.image.pixels) << c.scene << ": " << chosen.autoChoice;
   }
+}
+}  // namespace
+
+TEST(PcbptIntegrator, AutoSelectRendersExactlyWhatItChoseWhereTheCacheCannotPay) {
+  expectAutoSelectRendersWhatItChose({cornell(), {{"width", "32"}, {"height", "32"}, {"maxDepth", "6"}}, "bdpt"});
+}
+
+TEST(PcbptIntegrator, AutoSelectRendersExactlyWhatItChoseWhereTheCachePays) {
+  LP_REQUIRE_SHARED();
+  expectAutoSelectRendersWhatItChose({lptest::sharedDir() + "/scenes/veach-ajar/bench.xml",
+                                      {{"width", "64"}, {"height", "36"}},
+                                      "cache, innerCount 4, cacheRatio 0.01"});
 }
 
 // Paths of at most two segments have no strategy with s >= 2 and t >= 2: pcbpt is bdpt then.
@@ -225,6 +241,9 @@ TEST(PcbptIntegrator, BadParametersAreErrorsAtTheirLine) {
       {R"(<string name="misCounts" value="-4"/>)", "misCounts"},
       {R"(<string name="misCounts" value="4x"/>)", "misCounts"},
       {R"(<string name="misCounts" value="inf"/>)", "misCounts"},
+      {R"(<integer name="misCounts" value="100000"/>)", "misCounts"},
+      {R"(<float name="misCounts" value="0.0001"/>)", "misCounts"},
+      {R"(<boolean name="autoSelect" value="false"/><string name="autoCounts" value="4,x"/>)", "autoCounts"},
       {R"(<boolean name="autoSelect" value="true"/><string name="autoCounts" value="1,,4"/>)", "autoCounts"},
       {R"(<boolean name="autoSelect" value="true"/><string name="autoCounts" value="1,nan"/>)", "autoCounts"},
       {R"(<boolean name="autoSelect" value="true"/><string name="autoCounts" value=""/>)", "autoCounts"},
@@ -251,7 +270,7 @@ TEST(PcbptIntegrator, BadParametersAreErrorsAtTheirLine) {
 // furnace's) they add up to the image, and the cache's part carries the inner paths.
 TEST(PcbptIntegrator, PartImagesAddUpToTheImage) {
   auto scene = bdpttest::loadScene(furnace(), {{"integrator", "pcbpt"}, {"width", "16"}, {"height", "12"}, {"maxDepth", "4"}},
-                                   R"(<boolean name="strategies" value="true"/>)");
+                                   R"(<boolean name="strategies" value="true"/><boolean name="autoSelect" value="false"/>)");
   ASSERT_TRUE(scene);
   const Image img = bdpttest::render(*scene, 8, 5);
   const Image cache = bdpttest::extraImage(*scene, 8, "part-cache");

@@ -25,9 +25,11 @@ namespace {
 struct RefCase {
   std::string integrator, key;
   uint32_t spp;
+  std::string label;  // the integrator variant's test name (integrators.h)
+  std::vector<std::pair<std::string, std::string>> params;
 };
 
-std::ostream& operator<<(std::ostream& os, const RefCase& c) { return os << c.integrator << "/" << c.key; }
+std::ostream& operator<<(std::ostream& os, const RefCase& c) { return os << c.label << "/" << c.key; }
 
 struct RefRow {
   std::string reference, bench;
@@ -292,6 +294,7 @@ TEST_P(ReferenceTest, BiasTestAgainstMitsuba) {
   lptest::RenderRequest r;
   r.scene = lptest::sharedDir() + "/scenes/" + row.bench;
   r.integrator = c.integrator;
+  r.params = c.params;
   r.spp = c.spp;
   if (const char* why = exemption(c.key); why && c.spp < kTungstenSpp) {
     // Its one group could only print numbers (the Tungsten check needs kTungstenSpp): rendering
@@ -372,13 +375,13 @@ std::vector<RefCase> cases() {
   std::vector<RefCase> out;
   for (const lptest::IntegratorUnderTest& integrator : lptest::integratorsUnderTest())
     for (const BenchScene& scene : integrator.againstReferences ? benchScenes() : std::vector<BenchScene>{})
-      out.push_back({integrator.name, scene.key, sppFor(integrator.name, scene)});
+      out.push_back({integrator.name, scene.key, sppFor(integrator.name, scene), integrator.testName(), integrator.params});
   return out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Shared, ReferenceTest, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<RefCase>& info) {
-                           std::string name = info.param.integrator + "_" + info.param.key;
+                           std::string name = info.param.label + "_" + info.param.key;
                            for (char& ch : name)
                              if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return name;

@@ -111,11 +111,13 @@ struct SmoothMeshScene {
   }
 };
 
-lp::Image renderSmoothMesh(const std::string& integrator, uint32_t spp, uint64_t seed) {
+lp::Image renderSmoothMesh(const std::string& integrator, uint32_t spp, uint64_t seed,
+                           const std::vector<std::pair<std::string, std::string>>& params = {}) {
   static const SmoothMeshScene scene;
   lptest::RenderRequest r;
   r.scene = scene.file;
   r.integrator = integrator;
+  r.params = params;
   r.spp = spp;
   r.seed = seed;
   return lptest::renderImage(r);
@@ -151,9 +153,10 @@ double relativeErrorOfMeanDifference(const lp::Image& a1, const lp::Image& a2, c
 class SmoothMesh : public ::testing::TestWithParam<lptest::IntegratorUnderTest> {};
 
 TEST_P(SmoothMesh, BidirectionalAgreesWithPath) {
-  const std::string integrator = GetParam().name;
+  const std::string integrator = GetParam().testName();
   const lptest::Reference& ref = pathReference();
-  const lp::Image a1 = renderSmoothMesh(integrator, 64, 1), a2 = renderSmoothMesh(integrator, 64, 2);
+  const lp::Image a1 = renderSmoothMesh(GetParam().name, 64, 1, GetParam().params),
+                  a2 = renderSmoothMesh(GetParam().name, 64, 2, GetParam().params);
   const lp::BiasTestResult r = lptest::biasTest(a1, a2, ref);
   std::cout << integrator << " against path: " << r.report << "\n";
   EXPECT_TRUE(r.pass) << r.report;
@@ -166,12 +169,12 @@ TEST_P(SmoothMesh, BidirectionalAgreesWithPath) {
 
 std::vector<lptest::IntegratorUnderTest> bidirectionalIntegrators() {
   std::vector<lptest::IntegratorUnderTest> out;
-  for (const auto& i : lptest::integratorsUnderTest())
+  for (const auto& i : lptest::pluginsUnderTest())
     if (i.name != "path") out.push_back(i);
   return out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, SmoothMesh, ::testing::ValuesIn(bidirectionalIntegrators()),
-                         [](const ::testing::TestParamInfo<lptest::IntegratorUnderTest>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<lptest::IntegratorUnderTest>& info) { return info.param.testName(); });
 
 }  // namespace

@@ -56,10 +56,10 @@ const std::vector<VarianceCase>& cases() {
   static const std::vector<VarianceCase> c = {
       {"CornellPath", false, "cornell-box/scene.xml", 128, 128, R"(<integrator type="path"/>)", 2, 10, 0.03096, 0.00628},
       {"CornellBdpt", false, "cornell-box/scene.xml", 64, 64, R"(<integrator type="bdpt"/>)", 4, 4, 0.001479, 0.000274},
-      {"CornellPcbpt", false, "cornell-box/scene.xml", 64, 64, R"(<integrator type="pcbpt"/>)", 4, 2, 0.001413, 0.000273},
+      {"CornellPcbpt", false, "cornell-box/scene.xml", 64, 64, R"(<integrator type="pcbpt"><boolean name="autoSelect" value="false"/></integrator>)", 4, 2, 0.001413, 0.000273},
       {"AjarPath", true, "veach-ajar/bench.xml", 64, 36, R"(<integrator type="path">)" + AjarDepth + "</integrator>", 4, 10, 14.97, 5.53},
       {"AjarBdpt", true, "veach-ajar/bench.xml", 64, 36, R"(<integrator type="bdpt">)" + AjarDepth + "</integrator>", 4, 6, 2.846, 0.240},
-      {"AjarPcbpt", true, "veach-ajar/bench.xml", 64, 36, R"(<integrator type="pcbpt">)" + AjarDepth + "</integrator>", 4, 2, 1.452, 0.158},
+      {"AjarPcbpt", true, "veach-ajar/bench.xml", 64, 36, R"(<integrator type="pcbpt"><boolean name="autoSelect" value="false"/>)" + AjarDepth + "</integrator>", 4, 2, 1.452, 0.158},
   };
   return c;
 }

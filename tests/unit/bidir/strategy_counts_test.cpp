@@ -31,7 +31,10 @@ TEST(StrategyCounts, EachConfigurationCountsWhatItSamples) {
 TEST(StrategyCounts, WeightsOfEveryStrategySumToOneUnderEachConfiguration) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> logPdf(-10.0, 5.0), unit(0.0, 1.0);
-  const StrategyCounts configs[] = {{true, 1.0}, {false, 1.0}, {true, 100.0}, {false, 100.0}, {true, 1.0 / 7.0}};
+  // bdpt, no light image, pcbpt's uncorrelated counts (M = 100), autoSelect's 4, 16 and 64, and
+  // a count below one.
+  const StrategyCounts configs[] = {{true, 1.0},  {false, 1.0}, {true, 100.0}, {false, 100.0}, {true, 4.0},
+                                    {true, 16.0}, {true, 64.0}, {false, 64.0}, {true, 1.0 / 7.0}};
   int checked = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     const int n = 2 + int(rng() % 10);
@@ -58,7 +61,7 @@ TEST(StrategyCounts, WeightsOfEveryStrategySumToOneUnderEachConfiguration) {
       ++checked;
     }
   }
-  EXPECT_GT(checked, 10000);
+  EXPECT_GT(checked, 20000);
 }
 
 // pcbpt's automatic mode weighs one pilot sample under several inner counts at once through

@@ -68,9 +68,28 @@ TEST(PilotTally, SumsDoNotDependOnTheOrderAndTheVarianceIsTheSampleVariance) {
   }
   expected /= double(passValue.size());
   mean /= double(passValue.size());
+  // The fixed point rounds each value down to a multiple of 2^-24: a pixel's pass sum of
+  // perPixel values is low by less than perPixel * 2^-24.
+  const double resolution = perPixel * 0x1p-24;
+  EXPECT_NEAR(a.mean(0), mean, resolution);
   EXPECT_NEAR(a.variance(0), expected, 1e-6 * expected);
-  EXPECT_NEAR(a.mean(0), mean, 1e-8 * mean);
   EXPECT_EQ(a.clamped(), 0u);
+}
+
+// The pilot traces the emitter subpaths of its own pixels only, so a splat stands for
+// pixelsPerPilotPixel of a pass's light paths and its variance is divided by that.
+TEST(PilotTally, TheSplatsVarianceIsThatOfAWholePassOfLightPaths) {
+  PilotTally t(lp::Vec2i(0), lp::Vec2i(4, 4), 2, 1);  // 4 pilot pixels, each for 4 pixels
+  ASSERT_EQ(t.pixelsPerPilotPixel(), 4.0);
+  t.add(0, 0, 1.0);
+  t.add(0, 0, 8.0, true);
+  t.endPass();
+  t.add(0, 0, 3.0);
+  t.add(0, 0, 4.0, true);
+  t.endPass();
+  // Pixel 0: own samples 1, 3 (variance 2), splats 8, 4 (variance 8, over 4: 2); others 0.
+  EXPECT_NEAR(t.variance(0), (2.0 + 2.0) / 4.0, 1e-6);
+  EXPECT_NEAR(t.mean(0), (1.0 + 8.0 + 3.0 + 4.0) / 2.0 / 4.0, 1e-6);
 }
 
 TEST(PilotTally, OnePassHasNoVarianceAndHugeValuesAreClampedAndCounted) {

@@ -40,7 +40,7 @@ class ProbabilisticConnections final : public Integrator {
     const bool numericCounts = props.has("misCounts") && (props.type("misCounts") == PropertyType::Integer ||
                                                           props.type("misCounts") == PropertyType::Float);
     misCounts_ = numericCounts ? numberText(props.getFloat("misCounts")) : props.getString("misCounts", "correlated");
-    autoSelect_ = props.getBool("autoSelect", false);
+    autoSelect_ = props.getBool("autoSelect", true);
     const bool oneAutoCount = props.has("autoCounts") && (props.type("autoCounts") == PropertyType::Integer ||
                                                           props.type("autoCounts") == PropertyType::Float);
     autoCounts_ = oneAutoCount ? numberText(props.getFloat("autoCounts")) : props.getString("autoCounts", "1,4,16,64");
@@ -68,21 +68,23 @@ class ProbabilisticConnections final : public Integrator {
     if (misCounts_ == "correlated") counts_.innerCount = 1.0;
     else if (misCounts_ == "uncorrelated") counts_.innerCount = double(c.emitterPaths);
     else if (!parseCount(misCounts_, counts_.innerCount))
-      props.fail("misCounts", "must be \"correlated\", \"uncorrelated\" or a positive number, not \"" + misCounts_ +
-                                  "\"");
+      props.fail("misCounts", "must be \"correlated\", \"uncorrelated\" or a number in [0.001, 10000], not \"" +
+                                  misCounts_ + "\"");
     configuredCount_ = counts_.innerCount;
     configuredRatio_ = c.cacheRatio;
+    // The lists are checked whether autoSelect is on or not: a bad value is never silently kept.
+    std::vector<double> counts, ratios{c.cacheRatio}, more;
+    if (!parseList(autoCounts_, counts))
+      props.fail("autoCounts", "must be a comma-separated list of numbers in [0.001, 10000], not \"" + autoCounts_ + "\"");
+    if (!parseList(autoCacheRatios_, more, 1.0))
+      props.fail("autoCacheRatios", "must be a comma-separated list of numbers in (0, 1], not \"" + autoCacheRatios_ +
+                                        "\"");
+    for (double r : more) {
+      r = double(float(r));  // as cacheRatio itself is read (a float), so that equal ratios are one
+      if (std::find(ratios.begin(), ratios.end(), r) == ratios.end()) ratios.push_back(r);
+    }
     if (autoSelect_) {
       // Every count of autoCounts with each ratio of {cacheRatio} and autoCacheRatios.
-      std::vector<double> counts, ratios{c.cacheRatio};
-      if (!parseList(autoCounts_, counts))
-        props.fail("autoCounts", "must be a comma-separated list of positive numbers, not \"" + autoCounts_ + "\"");
-      std::vector<double> more;
-      if (!parseList(autoCacheRatios_, more) || std::any_of(more.begin(), more.end(), [](double r) { return r > 1.0; }))
-        props.fail("autoCacheRatios", "must be a comma-separated list of numbers in (0, 1], not \"" +
-                                          autoCacheRatios_ + "\"");
-      for (double r : more)
-        if (std::find(ratios.begin(), ratios.end(), r) == ratios.end()) ratios.push_back(r);
       // With `inner`, autoSelect keeps bdpt's weights (count one): the inner-path image is then
       // the same integral as bdpt's, which is what the inner-path comparisons need.
       if (options_.innerOnly) {
@@ -156,6 +158,7 @@ class ProbabilisticConnections final : public Integrator {
       stats.push_back({"autoCandidates", candidateReport_});
       stats.push_back({"autoWorkPerPass", workReport_});
       stats.push_back({"secondsPilot", num(pilotSeconds_)});
+      stats.push_back({"pilotPassesMade", std::to_string(pilotPassesMade_)});
     }
     std::vector<std::pair<std::string, std::string>> cacheStats = {
             {"cacheRecordsPerPass", num(double(totals_.records) / builds)},
@@ -190,7 +193,7 @@ class ProbabilisticConnections final : public Integrator {
     auto p = options_.parameters();
     p.insert(p.end(), {{"emitterPaths", std::to_string(settings_.emitterPaths)},
                        {"connections", std::to_string(connections_)},
-                       {"cacheRatio", std::to_string(settings_.cacheRatio)},
+                       {"cacheRatio", std::to_string(configuredRatio_)},
                        {"knn", std::to_string(settings_.knn)},
                        {"uniformShare", std::to_string(settings_.uniformShare)},
                        {"recordBsdf", settings_.recordBsdf ? "true" : "false"},
@@ -211,7 +214,7 @@ class ProbabilisticConnections final : public Integrator {
   std::string toString() const override {
     std::ostringstream os;
     os << "pcbpt[" << options_.describe() << ", emitterPaths=" << settings_.emitterPaths
-       << ", connections=" << connections_ << ", cacheRatio=" << settings_.cacheRatio << ", knn=" << settings_.knn
+       << ", connections=" << connections_ << ", cacheRatio=" << configuredRatio_ << ", knn=" << settings_.knn
        << ", uniformShare=" << settings_.uniformShare << (settings_.recordBsdf ? ", recordBsdf" : "")
        << ", interpolation=" << cache::interpolationName(settings_.interpolation)
        << ", misCounts=" << misCounts_ << (settings_.streamShadowRays ? "" : ", streamShadowRays=false");
@@ -231,27 +234,39 @@ class ProbabilisticConnections final : public Integrator {
 
   static std::string numberText(double v) {
     std::ostringstream os;
+    os.precision(17);
     os << v;
     return os.str();
   }
 
-  // A comma-separated list of positive finite numbers, at least one.
-  static bool parseList(const std::string& text, std::vector<double>& out) {
+  // A comma-separated list, at least one: counts (parseCount), or with `ratioMax` numbers in
+  // (0, ratioMax].
+  static bool parseList(const std::string& text, std::vector<double>& out, double ratioMax = 0.0) {
     std::istringstream list(text);
     std::string item;
     out.clear();
     while (std::getline(list, item, ',')) {
       double v = 0.0;
-      if (!parseCount(item, v)) return false;
+      if (ratioMax > 0.0 ? !parseRatio(item, ratioMax, v) : !parseCount(item, v)) return false;
       out.push_back(v);
     }
     return !out.empty() && text.back() != ',';
   }
 
+  static bool parseRatio(const std::string& text, double max, double& out) {
+    std::istringstream is(text);
+    double v = 0.0;
+    if (!(is >> v) || !(is >> std::ws).eof() || !(v > 0.0 && v <= max)) return false;
+    out = v;
+    return true;
+  }
+
   static bool parseCount(const std::string& text, double& out) {
     std::istringstream is(text);
     double v = 0.0;
-    if (!(is >> v) || !(is >> std::ws).eof() || !(v > 0.0) || !std::isfinite(v)) return false;
+    // Bounded so that count x density ratio stays far from overflow (and its square, under the
+    // power heuristic, from underflow) in the MIS sweep.
+    if (!(is >> v) || !(is >> std::ws).eof() || !(v >= 1e-3 && v <= 1e4)) return false;
     out = v;
     return true;
   }
@@ -269,7 +284,8 @@ class ProbabilisticConnections final : public Integrator {
     candidateReport_ = outcome.candidates;
     workReport_ = outcome.work;
     pilotSeconds_ = std::chrono::duration<double>(Clock::now() - start).count();
-    logInfo("pcbpt: autoSelect chose " + choice_ + " (" + std::to_string(pilotPasses_) + " pilot passes over " +
+    pilotPassesMade_ = outcome.passes;
+    logInfo("pcbpt: autoSelect chose " + choice_ + " (" + std::to_string(outcome.passes) + " pilot passes over " +
             std::to_string(outcome.pixels) + " pixels; " + candidateReport_ + ")");
     if (outcome.clamped > 0) logInfo("pcbpt: " + std::to_string(outcome.clamped) + " pilot values clamped");
   }
@@ -296,6 +312,7 @@ class ProbabilisticConnections final : public Integrator {
   bool useCache_ = true;
   std::string choice_, candidateReport_, workReport_;
   double pilotSeconds_ = 0.0;
+  int pilotPassesMade_ = 0;
   cache::ImportanceCache cache_;
   bool saidWhy_ = false;
 
@@ -326,7 +343,7 @@ LP_EXPORT_PLUGIN(integrator, "pcbpt", lp::ProbabilisticConnections,
                  "- streamShadowRays (boolean, true): trace a record's visibility rays as one Embree stream query\n"
                  "- misCounts (string, correlated): MIS count of the strategies s >= 2, t >= 2: correlated (one, thesis "
                  "eq. 3.7, 3.8), uncorrelated (M) or a positive number\n"
-                 "- autoSelect (boolean, false): pilot passes choose the most efficient of bdpt's strategies alone and the "
+                 "- autoSelect (boolean, true): pilot passes choose the most efficient of bdpt's strategies alone and the "
                  "cache with each count of autoCounts (least variance x cost)\n"
                  "- autoCounts (string, 1,4,16,64): the counts autoSelect tries\n"
                  "- autoCacheRatios (string, 0.01): cache ratios autoSelect tries besides cacheRatio\n"

@@ -15,9 +15,10 @@ namespace lp {
 namespace pcbpt {
 
 namespace {
-// 2^32 units per unit of luminance: values far below a pixel's noise still count, and a sum
-// stays below 2^62 up to 2^30 (clamped beyond, and counted).
-constexpr double FixedScale = 4294967296.0;
+// 2^24 units per unit of luminance (values far below a pixel's noise still count; below 2^-24
+// they are lost), and one value at most 2^30 (clamped beyond, and counted), so that a cell holds
+// 512 clamped values before its int64 could overflow.
+constexpr double FixedScale = 16777216.0;
 constexpr double FixedLimit = 1073741824.0;
 }  // namespace
 
@@ -35,7 +36,7 @@ PilotTally::PilotTally(const Vec2i& cropOffset, const Vec2i& cropSize, int step,
   columns_ = (size_.x - start_.x + step_ - 1) / step_;
   for (int y = start_.y; y < size_.y; y += step_)
     for (int x = start_.x; x < size_.x; x += step_) pixels_.push_back(offset_ + Vec2i(x, y));
-  const size_t cells = pixels_.size() * candidates_;
+  const size_t cells = pixels_.size() * candidates_ * 2;
   sums_.reset(new std::atomic<int64_t>[cells]);
   for (size_t i = 0; i < cells; ++i) sums_[i].store(0, std::memory_order_relaxed);
   first_.assign(cells, 0.0);
@@ -50,17 +51,18 @@ long PilotTally::indexOf(const Point2& raster) const {
   return long(y / step_) * columns_ + x / step_;
 }
 
-void PilotTally::add(size_t pixel, size_t candidate, double luminance) {
+void PilotTally::add(size_t pixel, size_t candidate, double luminance, bool splat) {
   if (!(luminance > 0.0)) return;
   if (luminance > FixedLimit) {
     luminance = FixedLimit;
     clamped_.fetch_add(1, std::memory_order_relaxed);
   }
-  sums_[pixel * candidates_ + candidate].fetch_add(int64_t(luminance * FixedScale), std::memory_order_relaxed);
+  sums_[(pixel * candidates_ + candidate) * 2 + (splat ? 1 : 0)].fetch_add(int64_t(luminance * FixedScale),
+                                                                          std::memory_order_relaxed);
 }
 
 void PilotTally::endPass() {
-  const size_t cells = pixels_.size() * candidates_;
+  const size_t cells = pixels_.size() * candidates_ * 2;
   for (size_t i = 0; i < cells; ++i) {
     const double v = double(sums_[i].exchange(0, std::memory_order_relaxed)) / FixedScale;
     first_[i] += v;
@@ -72,10 +74,11 @@ void PilotTally::endPass() {
 double PilotTally::variance(size_t candidate) const {
   if (passes_ < 2) return 0.0;
   const double n = double(passes_);
+  auto sampleVariance = [&](size_t i) { return std::max(0.0, (second_[i] - first_[i] * first_[i] / n) / (n - 1.0)); };
   double sum = 0.0;
   for (size_t p = 0; p < pixels_.size(); ++p) {
-    const size_t i = p * candidates_ + candidate;
-    sum += std::max(0.0, (second_[i] - first_[i] * first_[i] / n) / (n - 1.0));
+    const size_t i = (p * candidates_ + candidate) * 2;
+    sum += sampleVariance(i) + sampleVariance(i + 1) / pixelsPerPilotPixel();
   }
   return sum / double(pixels_.size());
 }
@@ -83,7 +86,8 @@ double PilotTally::variance(size_t candidate) const {
 double PilotTally::mean(size_t candidate) const {
   if (passes_ < 1) return 0.0;
   double sum = 0.0;
-  for (size_t p = 0; p < pixels_.size(); ++p) sum += first_[p * candidates_ + candidate];
+  for (size_t p = 0; p < pixels_.size(); ++p)
+    sum += first_[(p * candidates_ + candidate) * 2] + first_[(p * candidates_ + candidate) * 2 + 1];
   return sum / (double(pixels_.size()) * double(passes_));
 }
 
@@ -123,16 +127,19 @@ void PilotObserver::observeAt(int s, int t, const Spectrum& value, const bidir::
     else if (phase_ == Phase::Cache) takes = k.cache && k.cacheRatio == cacheRatio_;
     if (!takes) continue;
     const double w = terms.weight(k.cache ? k.innerCount : 1.0, options_.heuristic);
-    if (w > 0.0) tally_.add(size_t(pixel), c, lum * w);
+    if (w > 0.0) tally_.add(size_t(pixel), c, lum * w, splat);
   }
 }
 
 
 namespace {
 
-// The pilot's own sample streams: pass numbers no render reaches (at one pass a second it would
-// take 136 years to get there), so the pilot is independent of every pass of the image.
+// The pilot's own sample streams: for its caches, pass numbers no render reaches (at one pass a
+// second it would take 136 years to get there); for its pixel samples, a stream of their own
+// per pass and pixel (not the pixels' sample sequences, which a sobol sampler shares between
+// passes), so the pilot is independent of every pass of the image and its passes of each other.
 uint32_t pilotPass(int p) { return 0xFFFFFFFFu - uint32_t(p); }
+constexpr uint64_t PilotStream = 0x7063627074000010ULL;
 
 // One pilot pixel sample: the pixel's own subpaths, bdpt's strategies (the boundary ones, then
 // the inner ones) and the cache's connections, each phase's rays counted; what every candidate
@@ -152,7 +159,8 @@ void pilotSample(const Scene& scene, const PilotSetup& setup, const std::vector<
   MisPath mis{store.mis, 0};
   ImageBlock noBlock;
   SplatList splats;  // the observer reads the splats; nothing reaches a film
-  SampleSink sink(noBlock, splats, counters, 1.f);
+  Counters ownCounters;  // the pilot's samples are not the render's
+  SampleSink sink(noBlock, splats, ownCounters, 1.f);
   static const StrategyImages noImages;
   StrategyRecorder recorder(options, StrategyCounts{options.lightImage, 1.0}, noImages, sink, store.counts);
   recorder.setObserver(&observer);
@@ -192,7 +200,7 @@ PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotS
     connectors.push_back(CacheConnections{c, setup.options, setup.connections, setup.settings.emitterPaths});
   const Film& film = scene.sensor().film();
   PilotTally tally(film.cropOffset(), film.cropSize(), setup.step, candidates.size());
-  const double pixelScale = double(film.cropSize().x) * film.cropSize().y / double(tally.pixelCount());
+  const double pixelScale = tally.pixelsPerPilotPixel();
   const float splatScale = float(double(film.lightImageScale()) * pixelScale);
   const CostModel m;
   std::vector<double> cost(candidates.size(), 0.0);
@@ -203,6 +211,24 @@ PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotS
   tbb::enumerable_thread_specific<std::unique_ptr<Sampler>> samplers([&] { return prototype.clone(); });
   tbb::enumerable_thread_specific<PilotObserver> observers(
       [&] { return PilotObserver(tally, candidates, setup.options, splatScale); });
+  // Each candidate's variance of one pass over the squared mean of all (one normaliser: every
+  // candidate estimates the same image), and its cost of one pass, after `passes` passes.
+  auto efficiencies = [&](int passes, std::vector<double>& v, std::vector<double>& perPass) {
+    double mean = 0.0;
+    for (size_t c = 0; c < candidates.size(); ++c) mean += tally.mean(c) / double(candidates.size());
+    std::vector<double> e(candidates.size());
+    v.assign(candidates.size(), 0.0);
+    perPass.assign(candidates.size(), 0.0);
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      v[c] = mean > 0.0 ? tally.variance(c) / (mean * mean) : 0.0;  // no light at all: 0, bdpt wins the tie
+      perPass[c] = cost[c] / double(passes);
+      e[c] = v[c] * perPass[c];
+    }
+    return e;
+  };
+  // The least variance x cost; the candidates' order (bdpt first) settles ties.
+  auto best = [](const std::vector<double>& e) { return size_t(std::min_element(e.begin(), e.end()) - e.begin()); };
+  int done = 0;
   for (int p = 0; p < setup.passes; ++p) {
     const uint32_t pass = pilotPass(p);
     std::vector<double> builds(caches.size(), 0.0), buildRays(caches.size(), 0.0), entries(caches.size(), 0.0);
@@ -225,7 +251,7 @@ PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotS
       Sampler& sampler = *samplers.local();
       PilotObserver& observer = observers.local();
       for (size_t i = r.begin(); i != r.end(); ++i) {
-        sampler.startPixelSample(tally.pixel(i), pass);
+        sampler.startStream(PilotStream, (uint64_t(p) << 32) | uint64_t(i));
         pilotSample(scene, setup, connectors, ratios, i, tally.pixel(i), sampler, observer, usable, work);
       }
     });
@@ -239,33 +265,40 @@ PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotS
                                count(work[0].cacheDraws),    count(work[0].cacheConnections),
                                buildRays[0],                 entries[0],
                                double(caches[0].stats().records)};
-      for (int k = 0; k < 9; ++k) split[k] += parts[k] / double(setup.passes);
+      for (int k = 0; k < 9; ++k) split[k] += parts[k];
     }
     for (size_t c = 0; c < candidates.size(); ++c) {
       const Candidate& cand = candidates[c];
       const size_t k = cand.cache ? size_t(std::find(ratios.begin(), ratios.end(), cand.cacheRatio) - ratios.begin()) : 0;
+      // A pass whose cache cannot connect renders with bdpt's strategies, after building it.
       const bool cached = cand.cache && caches[k].usable();
       cost[c] += cached ? boundary + m.connectionRay * count(work[k].cacheRays) + m.draw * count(work[k].cacheDraws) +
                               builds[k]
-                        : boundary + bdptInner;
+                        : boundary + bdptInner + (cand.cache ? builds[k] : 0.0);
+    }
+    done = p + 1;
+    // A clear winner after two passes (more than twice as efficient as every other candidate)
+    // ends the pilot early: on the scenes where the cache cannot pay, this halves its cost.
+    if (done >= 2 && done < setup.passes) {
+      std::vector<double> v, perPass;
+      const std::vector<double> e = efficiencies(done, v, perPass);
+      const size_t b = best(e);
+      bool clear = true;
+      for (size_t c = 0; c < e.size(); ++c)
+        if (c != b && !(e[c] > 2.0 * e[b])) clear = false;
+      if (clear) break;
     }
   }
-  // The least variance x cost; the candidates' order (bdpt first) settles ties.
   PilotOutcome out;
-  double bestEfficiency = 0.0;
+  std::vector<double> v, perPass;
+  const std::vector<double> e = efficiencies(done, v, perPass);
+  out.chosen = best(e);
+  out.passes = done;
   std::ostringstream report;
-  for (size_t c = 0; c < candidates.size(); ++c) {
-    const double mean = tally.mean(c);
-    const double relVariance = mean > 0.0 ? tally.variance(c) / (mean * mean) : 0.0;
-    const double passCost = cost[c] / double(setup.passes);
-    const double efficiency = relVariance * passCost;
-    if (c == 0 || efficiency < bestEfficiency) {
-      out.chosen = c;
-      bestEfficiency = efficiency;
-    }
-    report << (c ? "; " : "") << candidates[c].label() << ": V " << relVariance << ", cost " << passCost;
-  }
+  for (size_t c = 0; c < candidates.size(); ++c)
+    report << (c ? "; " : "") << candidates[c].label() << ": V " << v[c] << ", cost " << perPass[c];
   out.candidates = report.str();
+  for (double& x : split) x /= double(std::max(1, done));
   std::ostringstream w;
   w << "with cacheRatio " << (ratios.empty() ? 0.0 : ratios[0]) << ": boundary rays " << split[0] << ", bdpt inner rays " << split[1] << ", bdpt inner connections " << split[2]
     << ", cache connection rays " << split[3] << ", draws " << split[4] << ", cache connections " << split[5]

@@ -57,21 +57,29 @@ struct CostModel {
   double rowEntry = 0.2;       // one (record, pool vertex) pair of the cache's rows
 };
 
-// Sums of one pilot pass per pilot pixel and candidate, and the moments over the passes.
+// Sums of one pilot pass per pilot pixel and candidate, and the moments over the passes, kept
+// apart for the pixel's own samples and for the light-tracing splats that land in it: the pilot
+// traces the emitter subpaths of its pixels only, 1 / pixelsPerPilotPixel of a pass's, each
+// splat weighted up by that factor, so their variance is that factor too high and is divided
+// by it (the two parts come from different subpaths, so their covariance is left out).
 class PilotTally {
  public:
   PilotTally(const Vec2i& cropOffset, const Vec2i& cropSize, int step, size_t candidates);
+  // The crop's pixels over the pilot's: what each pilot pixel stands for.
+  double pixelsPerPilotPixel() const { return double(size_.x) * double(size_.y) / double(pixels_.size()); }
   // The pilot pixels: every step-th pixel of the crop in x and y, starting half a step in.
   size_t pixelCount() const { return pixels_.size(); }
   const Vec2i& pixel(size_t i) const { return pixels_[i]; }
   // The pilot pixel a film position falls in, or -1.
   long indexOf(const Point2& raster) const;
   // Thread-safe. Fixed point: integer sums are the same whatever order threads add in.
-  void add(size_t pixel, size_t candidate, double luminance);
+  // `splat`: a light-tracing sample, already weighted up by pixelsPerPilotPixel.
+  void add(size_t pixel, size_t candidate, double luminance, bool splat = false);
   // Folds the pass's sums into the moments and clears them; counts the passes.
   void endPass();
   // Mean over the pilot pixels of the sample variance of one pass's luminance (the passes are
-  // independent: each has its own cache); 0 with fewer than two passes.
+  // independent: each has its own cache), the splats' part divided by pixelsPerPilotPixel; 0
+  // with fewer than two passes.
   double variance(size_t candidate) const;
   // Mean luminance over pixels and passes.
   double mean(size_t candidate) const;
@@ -83,7 +91,7 @@ class PilotTally {
   int step_, columns_ = 0;
   size_t candidates_;
   std::vector<Vec2i> pixels_;
-  std::unique_ptr<std::atomic<int64_t>[]> sums_;
+  std::unique_ptr<std::atomic<int64_t>[]> sums_;  // per pixel and candidate: own samples, splats
   std::vector<double> first_, second_;
   int passes_ = 0;
   std::atomic<uint64_t> clamped_{0};
@@ -138,6 +146,7 @@ struct PilotOutcome {
   std::string candidates; // each candidate's relative variance of one pass and its cost
   std::string work;       // what one pass traces and computes, per phase
   size_t pixels = 0;
+  int passes = 0;  // pilot passes made: fewer than asked when one candidate won clearly after two
   uint64_t clamped = 0;
 };
 
