@@ -12,6 +12,22 @@
 using lp::bidir::MisVertex;
 using lp::bidir::StrategyCounts;
 
+namespace {
+// A path of 2 to 11 vertices with densities over 15 decades, 10% delta vertices, and a pinhole
+// sensor (its pdfLight zero).
+std::vector<MisVertex> randomPath(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> logPdf(-10.0, 5.0), unit(0.0, 1.0);
+  std::vector<MisVertex> x(size_t(2 + rng() % 10));
+  for (auto& v : x) {
+    v.pdfLight = std::exp(logPdf(rng));
+    v.pdfSensor = std::exp(logPdf(rng));
+    v.delta = unit(rng) < 0.1;
+  }
+  x.back().pdfLight = 0.0;
+  return x;
+}
+}  // namespace
+
 TEST(StrategyCounts, EachConfigurationCountsWhatItSamples) {
   double scratch[8];
   EXPECT_EQ(StrategyCounts{}.fill(6, scratch), nullptr);  // bdpt: every count one
@@ -30,21 +46,14 @@ TEST(StrategyCounts, EachConfigurationCountsWhatItSamples) {
 
 TEST(StrategyCounts, WeightsOfEveryStrategySumToOneUnderEachConfiguration) {
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> logPdf(-10.0, 5.0), unit(0.0, 1.0);
   // bdpt, no light image, pcbpt's uncorrelated counts (M = 100), autoSelect's 4, 16 and 64, and
   // a count below one.
   const StrategyCounts configs[] = {{true, 1.0},  {false, 1.0}, {true, 100.0}, {false, 100.0}, {true, 4.0},
                                     {true, 16.0}, {true, 64.0}, {false, 64.0}, {true, 1.0 / 7.0}};
   int checked = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    const int n = 2 + int(rng() % 10);
-    std::vector<MisVertex> x(static_cast<size_t>(n));
-    for (auto& v : x) {
-      v.pdfLight = std::exp(logPdf(rng));
-      v.pdfSensor = std::exp(logPdf(rng));
-      v.delta = unit(rng) < 0.1;
-    }
-    x[n - 1].pdfLight = 0.0;  // a pinhole
+    const std::vector<MisVertex> x = randomPath(rng);
+    const int n = int(x.size());
     for (const StrategyCounts& c : configs) {
       double scratch[16];
       const double* counts = c.fill(n, scratch);
@@ -70,19 +79,12 @@ TEST(StrategyCounts, WeightsOfEveryStrategySumToOneUnderEachConfiguration) {
 // wrong class (or left one out) fails here.
 TEST(StrategyCounts, SplitTermsGiveTheWeightOfEveryInnerCount) {
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> logPdf(-10.0, 5.0), unit(0.0, 1.0);
   const double innerCounts[] = {1.0, 4.0, 16.0, 64.0, 0.25};
   const lp::bidir::MisHeuristic heuristics[] = {lp::bidir::MisHeuristic::Balance, lp::bidir::MisHeuristic::Power};
   int checked = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const int n = 2 + int(rng() % 10);
-    std::vector<MisVertex> x(static_cast<size_t>(n));
-    for (auto& v : x) {
-      v.pdfLight = std::exp(logPdf(rng));
-      v.pdfSensor = std::exp(logPdf(rng));
-      v.delta = unit(rng) < 0.1;
-    }
-    x[n - 1].pdfLight = 0.0;
+    const std::vector<MisVertex> x = randomPath(rng);
+    const int n = int(x.size());
     for (const bool lightImage : {true, false})
       for (const auto h : heuristics) {
         double base[16], scratch[16];
