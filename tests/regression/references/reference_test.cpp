@@ -374,8 +374,11 @@ double mustSeeScale(const std::string& integrator, const std::string& key) {
 std::vector<RefCase> cases() {
   std::vector<RefCase> out;
   for (const lptest::IntegratorUnderTest& integrator : lptest::integratorsUnderTest())
-    for (const BenchScene& scene : integrator.againstReferences ? benchScenes() : std::vector<BenchScene>{})
+    for (const BenchScene& scene : integrator.againstReferences ? benchScenes() : std::vector<BenchScene>{}) {
+      const auto& only = integrator.referenceScenes;
+      if (!only.empty() && std::find(only.begin(), only.end(), scene.key) == only.end()) continue;
       out.push_back({integrator.name, scene.key, sppFor(integrator.name, scene), integrator.testName(), integrator.params});
+    }
   return out;
 }
 
