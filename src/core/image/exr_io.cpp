@@ -24,7 +24,9 @@ class MemoryInputStream : public Imf::IStream {
   MemoryInputStream(const std::string& path, const std::vector<uint8_t>& bytes)
       : Imf::IStream(path.c_str()), bytes_(bytes) {}
   bool read(char destination[], int count) override {
-    if (count < 0 || position_ + uint64_t(count) > bytes_.size())
+    // Compared without adding to position_: a corrupt offset table can seek to any 64-bit
+    // position, where position_ + count would wrap around (found by the bitmap fuzzer).
+    if (count < 0 || position_ > bytes_.size() || uint64_t(count) > bytes_.size() - position_)
       throw Iex::InputExc("the file ends early (truncated)");
     std::memcpy(destination, bytes_.data() + position_, size_t(count));
     position_ += uint64_t(count);

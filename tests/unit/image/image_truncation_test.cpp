@@ -1,4 +1,5 @@
 // Truncated, missing and unreadable files are LoadErrors naming the file, never half images.
+#include "common/paths.h"
 #include "core/error.h"
 #include "core/image/image.h"
 #include "test_images.h"
@@ -86,6 +87,13 @@ TEST(CorruptFiles, JpegHuffmanTableWithMoreThan256CodesIsALoadError) {
   } catch (const lp::LoadError& e) {
     EXPECT_NE(std::string(e.what()).find("declares 272 codes (at most 256)"), std::string::npos) << e.what();
   }
+}
+
+// An EXR whose offset table points far past the file made the reader's position + count wrap
+// around 2^64 (found by the bitmap fuzz target, kept as its seed); it must be refused.
+TEST(CorruptFiles, ExrOffsetPastTheEndIsALoadError) {
+  expectLoadErrorNaming(lptest::sourceDir() + "/tests/fuzz/seeds/bitmap/offset-past-the-end.exr",
+                        "an offset table past the end");
 }
 
 TEST(MissingFiles, AreLoadErrorsNamingThePath) {
