@@ -101,7 +101,14 @@ Image readEXRFile(const std::string& path) {
     if (!file.isComplete()) throw LoadError("OpenEXR file '" + path + "' is truncated (incomplete pixel data)");
     const Imath::Box2i window = file.header().dataWindow();
     const std::vector<std::string> names = channelsToRead(path, file.header().channels());
-    Image image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1, int(names.size()));
+    // The header alone claims the size: at most 2^30 bytes of float samples (a texture larger
+    // than any scene's), so that a small hostile file cannot ask for gigabytes (found by the
+    // bitmap fuzz target: a 886-byte file asked for 16 GB).
+    const int64_t width = int64_t(window.max.x) - window.min.x + 1, height = int64_t(window.max.y) - window.min.y + 1;
+    if (width < 1 || height < 1 || double(width) * double(height) * double(names.size()) * sizeof(float) > 0x1p30)
+      throw LoadError("OpenEXR file '" + path + "' claims " + std::to_string(width) + " x " + std::to_string(height) +
+                      " pixels of " + std::to_string(names.size()) + " channels: more than 1 GiB of samples");
+    Image image(int(width), int(height), int(names.size()));
     const size_t xStride = sizeof(float) * names.size(), yStride = xStride * size_t(image.width);
     Imf::FrameBuffer frameBuffer;
     for (size_t c = 0; c < names.size(); ++c)

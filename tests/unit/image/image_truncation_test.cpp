@@ -96,6 +96,13 @@ TEST(CorruptFiles, ExrOffsetPastTheEndIsALoadError) {
                         "an offset table past the end");
 }
 
+// An EXR header that claims 16 GB of samples is refused before anything is allocated (found by
+// the bitmap fuzz target, kept as its seed).
+TEST(CorruptFiles, ExrClaimingGigabytesIsALoadError) {
+  expectLoadErrorNaming(lptest::sourceDir() + "/tests/fuzz/seeds/bitmap/huge-data-window.exr",
+                        "a data window of gigabytes");
+}
+
 TEST(MissingFiles, AreLoadErrorsNamingThePath) {
   ScratchDir dir;
   for (const std::string name : {"absent.exr", "absent.png", "absent.jpg", "absent.hdr"})
