@@ -36,18 +36,10 @@ class ProbabilisticConnections final : public Integrator {
     if (!cache::parseInterpolation(interpolation, c.interpolation))
       props.fail("interpolation", "must be \"equal\", \"distance\" or \"normal\", not \"" + interpolation + "\"");
     c.streamShadowRays = props.getBool("streamShadowRays", true);
-    // A count may come as <integer>, <float> or <string> (-P misCounts=16 makes an integer).
-    const bool numericCounts = props.has("misCounts") && (props.type("misCounts") == PropertyType::Integer ||
-                                                          props.type("misCounts") == PropertyType::Float);
-    misCounts_ = numericCounts ? numberText(props.getFloat("misCounts")) : props.getString("misCounts", "correlated");
+    misCounts_ = numberOrString(props, "misCounts", "correlated");
     autoSelect_ = props.getBool("autoSelect", true);
-    const bool oneAutoCount = props.has("autoCounts") && (props.type("autoCounts") == PropertyType::Integer ||
-                                                          props.type("autoCounts") == PropertyType::Float);
-    autoCounts_ = oneAutoCount ? numberText(props.getFloat("autoCounts")) : props.getString("autoCounts", "1,4,16,64");
-    const bool oneAutoRatio = props.has("autoCacheRatios") && (props.type("autoCacheRatios") == PropertyType::Integer ||
-                                                               props.type("autoCacheRatios") == PropertyType::Float);
-    autoCacheRatios_ = oneAutoRatio ? numberText(props.getFloat("autoCacheRatios"))
-                                    : props.getString("autoCacheRatios", "0.01");
+    autoCounts_ = numberOrString(props, "autoCounts", "1,4,16,64");
+    autoCacheRatios_ = numberOrString(props, "autoCacheRatios", "0.01");
     pilotPasses_ = props.getInt32("pilotPasses", 4);
     pilotStep_ = props.getInt32("pilotStep", 4);
     if (c.emitterPaths < 1) props.fail("emitterPaths", "must be at least 1");
@@ -231,6 +223,14 @@ class ProbabilisticConnections final : public Integrator {
     logInfo("pcbpt: " + why + "; such passes use the bdpt strategies alone, without the importance cache");
   }
 
+
+  // A parameter that is text but may be a single number, which comes as <integer> or <float>
+  // (-P misCounts=16 makes an integer): its text either way.
+  static std::string numberOrString(const Properties& props, const std::string& name, const std::string& def) {
+    const bool number = props.has(name) && (props.type(name) == PropertyType::Integer ||
+                                            props.type(name) == PropertyType::Float);
+    return number ? numberText(props.getFloat(name)) : props.getString(name, def);
+  }
 
   static std::string numberText(double v) {
     std::ostringstream os;
