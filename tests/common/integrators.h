@@ -42,6 +42,9 @@ inline const std::vector<IntegratorUnderTest>& integratorsUnderTest() {
       {"pcbpt", false, true, "pcbpt_thesis", {{"autoSelect", "false"}}},
       {"pcbpt", false, true, "pcbpt_count64", {{"autoSelect", "false"}, {"misCounts", "64"}, {"cacheRatio", "0.01"}},
        {"veach-ajar"}},
+      // Cache-guided next-event estimation (cacheDirect): the cache's own technique of s = 1,
+      // on every scene (its emitters: surface emitters and the dining room's sky at infinity).
+      {"pcbpt", false, true, "pcbpt_direct", {{"autoSelect", "false"}, {"cacheDirect", "true"}}},
   };
   return integrators;
 }

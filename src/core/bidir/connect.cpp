@@ -22,6 +22,7 @@ void buildMisPathWith(const Scene& scene, const PathVertex* y, int s, const Path
   const int n = s + t;
   MisVertex* x = mis.vertices;
   mis.n = n;
+  mis.firstEmitter = s > 0 ? y[0].emitter : hitEmitter;
   for (int i = 0; i < s; ++i) x[i] = MisVertex{y[i].pdfFwd, y[i].pdfRev, y[i].delta};
   for (int j = 0; j < t; ++j) x[n - 1 - j] = MisVertex{z[j].pdfRev, z[j].pdfFwd, z[j].delta};
 
@@ -173,12 +174,34 @@ Spectrum connectSensor(const Scene& scene, const PathVertex* y, int s, Sampler& 
   return L.beta * f * We;
 }
 
+namespace {
+
+// y_0 of an emitter at infinity joined to z_{t-1}: the direction y_0 stands for, with no
+// distance and no cosine at y_0 (its beta holds 1 / (pmf * direction density), walk.cpp).
+bool prepareSkyConnection(const PathVertex& L, const PathVertex& C, PendingConnection& out) {
+  if (!L.emitter || L.emitter->isDelta()) return false;
+  const Spectrum Le = L.emitter->evalEnvironment(L.toSky);
+  if (isBlack(Le)) return false;
+  out.dir = -L.toSky;
+  const Vec3 woC = C.si.toLocal(L.toSky);
+  out.woC = woC;
+  const Spectrum fC = C.bsdf->eval(C.si, C.si.wi, woC, TransportMode::Radiance);
+  if (isBlack(fC)) return false;
+  out.value = L.beta * Le * fC * C.beta * std::abs(Frame::cosTheta(woC));
+  if (isBlack(out.value)) return false;
+  out.shadow = spawnRay(C.si, L.toSky);
+  return true;
+}
+
+}  // namespace
+
 bool prepareConnection(const PathVertex* y, int s, const PathVertex* z, int t, PendingConnection& out) {
   if (s < 1 || t < 2) return false;
   const PathVertex& L = y[s - 1];
   const PathVertex& C = z[t - 1];
   const bool onEmitter = L.kind == VertexKind::Emitter;
   if (!canScatterSmoothly(C)) return false;
+  if (onEmitter && L.atInfinity()) return prepareSkyConnection(L, C, out);
   if (onEmitter ? !(L.emitter && L.emitter->isOnSurface()) : !canScatterSmoothly(L)) return false;
   const Vec3 d = C.p() - L.p();
   const float dist2 = glm::dot(d, d);

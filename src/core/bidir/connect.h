@@ -31,6 +31,9 @@ struct MisPath {
   // z_0 of a sensor connection): the density test (tests/unit/bidir) rebuilds the full path
   // from it. The integrators leave it null.
   PathVertex* madeVertex = nullptr;
+  // The emitter that x_0 lies on (the per-strategy counts depend on whether pcbpt's cache can
+  // join it, StrategyCounts).
+  const Emitter* firstEmitter = nullptr;
 };
 
 // s = 0: z_{t-1} lies on an area emitter (emitter = its emitter) or is an Environment vertex
@@ -46,7 +49,14 @@ Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& 
 Spectrum connectSensor(const Scene& scene, const PathVertex* y, int s, Sampler& sampler, Point2& raster,
                        MisPath& mis);
 
-// s >= 1, t >= 2 through the two subpaths' own end vertices (for s = 1: y_0 on a surface emitter).
+// Whether pcbpt's cache can hold y_0 of emitter e as a pool vertex and join it (cacheDirect):
+// a point on a surface emitter, or a direction of an emitter at infinity that is not a delta.
+inline bool cacheCanJoinEmitter(const Emitter* e) {
+  return e && (e->isOnSurface() || (e->isInfinite() && !e->isDelta()));
+}
+
+// s >= 1, t >= 2 through the two subpaths' own end vertices (for s = 1: y_0 on a surface emitter,
+// or, as pcbpt's cache joins it, y_0 of an emitter at infinity: a direction).
 Spectrum connectVertices(const Scene& scene, const PathVertex* y, int s, const PathVertex* z, int t, MisPath& mis);
 
 // connectVertices in two halves, for a caller that traces the visibility of many connections

@@ -62,10 +62,12 @@ MisTerms misTerms(const MisVertex* x, int n, int s, const double* counts, MisHeu
   if (!strategyFeasible(x, n, s)) return m;
   auto count = [&](int i) { return counts ? counts[i] : 1.0; };
   auto isInner = [n](int i) { return i >= 2 && n - i >= 2; };
-  auto add = [&](int i, double value) { (isInner(i) ? m.inner : m.other) += value; };
+  auto isDirect = [n](int i) { return i == 1 && n >= 3; };
+  auto add = [&](int i, double value) { (isInner(i) ? m.inner : isDirect(i) ? m.direct : m.other) += value; };
   m.own = term(count(s), h);
   if (!(m.own > 0.0)) return MisTerms{};
   m.ownIsInner = isInner(s);
+  m.ownIsDirect = isDirect(s);
   add(s, m.own);
   // The same two sweeps as misWeight, in the same order.
   double ratio = 1.0;
@@ -83,10 +85,13 @@ MisTerms misTerms(const MisVertex* x, int n, int s, const double* counts, MisHeu
   return m;
 }
 
-double MisTerms::weight(double innerCount, MisHeuristic h) const {
+double MisTerms::weight(double innerCount, double a, double b, bool cachedSample, MisHeuristic h) const {
   if (!(own > 0.0)) return 0.0;
   const double f = term(innerCount, h);
-  return own * (ownIsInner ? f : 1.0) / (other + f * inner);
+  const double g = term(a, h) + term(b, h);
+  const double ownFactor = ownIsInner ? f : ownIsDirect ? term(cachedSample ? b : a, h) : 1.0;
+  if (!(ownFactor > 0.0)) return 0.0;
+  return own * ownFactor / (other + f * inner + g * direct);
 }
 
 }  // namespace bidir

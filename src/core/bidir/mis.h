@@ -48,12 +48,21 @@ double misWeight(const MisVertex* path, int n, int s, const double* counts = nul
 // n - s >= 2, the ones pcbpt's cache makes) and the rest, so that the weight under any count c
 // of the inner strategies follows without another sweep: with f = c (balance) or c^2 (power),
 //   w(c) = own * (inner(s) ? f : 1) / (other + f * inner).
-// `counts` are those of every inner count one (StrategyCounts with innerCount = 1). own = 0:
+// `counts` are those of every inner and direct count one (StrategyCounts with innerCount = 1 and
+// no cached direct technique). own = 0:
 // the strategy cannot produce the path (or takes no samples).
+//
+// The term of s = 1 with t >= 2 (next-event estimation, and pcbpt's cache joining emitter
+// vertices, StrategyCounts in strategies.h) is kept apart too, with its count one: with the
+// techniques' counts a (next-event estimation) and b (the cache) it becomes g = a + b (balance)
+// or a^2 + b^2 (power), and a sample of technique x in {a, b} takes the share x / (a + b)
+// (x^2 / (a^2 + b^2)).
 struct MisTerms {
-  double own = 0.0, inner = 0.0, other = 0.0;
-  bool ownIsInner = false;
-  double weight(double innerCount, MisHeuristic h) const;
+  double own = 0.0, inner = 0.0, direct = 0.0, other = 0.0;
+  bool ownIsInner = false, ownIsDirect = false;
+  double weight(double innerCount, MisHeuristic h) const { return weight(innerCount, 1.0, 0.0, false, h); }
+  // `cachedSample`: the sample is the cache's technique of s = 1 (b), else next-event estimation (a).
+  double weight(double innerCount, double plainDirect, double cachedDirect, bool cachedSample, MisHeuristic h) const;
 };
 MisTerms misTerms(const MisVertex* path, int n, int s, const double* counts = nullptr,
                   MisHeuristic heuristic = MisHeuristic::Balance);

@@ -2,15 +2,40 @@
 #include "core/bidir/walk.h"
 #include "core/emitter/emitter.h"
 #include "core/scene/scene.h"
+#include <cmath>
 
 namespace lp {
 namespace bidir {
 
-const double* StrategyCounts::fill(int n, double* counts) const {
-  if (lightImage && innerCount == 1.0) return nullptr;
+void StrategyCounts::directCounts(int n, const Emitter* first, double& a, double& b) const {
+  const bool two = cachedDirect > 0.0 && n >= 3 && cacheCanJoinEmitter(first);
+  a = two ? plainDirect : 1.0;
+  b = two ? cachedDirect : 0.0;
+}
+
+const double* StrategyCounts::fill(int n, double* counts, const Emitter* first, MisHeuristic h) const {
+  double a = 1.0, b = 0.0;
+  directCounts(n, first, a, b);
+  const bool directOne = a == 1.0 && b == 0.0;
+  if (lightImage && innerCount == 1.0 && directOne) return nullptr;
   for (int s = 0; s <= n; ++s) counts[s] = (s >= 2 && n - s >= 2) ? innerCount : 1.0;
+  if (!directOne) counts[1] = h == MisHeuristic::Power ? std::sqrt(a * a + b * b) : a + b;  // n >= 3 here
   if (!lightImage) counts[n - 1] = 0.0;  // s = n - 1 is t = 1
   return counts;
+}
+
+double StrategyCounts::share(int n, int s, bool cached, const Emitter* first, MisHeuristic h) const {
+  if (s != 1 || n < 3) return 1.0;
+  double a = 1.0, b = 0.0;
+  directCounts(n, first, a, b);
+  const double own = cached ? b : a;
+  if (h == MisHeuristic::Power) return own * own / (a * a + b * b);
+  return own / (a + b);
+}
+
+double StrategyCounts::weight(const MisPath& mis, int s, bool cached, MisHeuristic h, double* scratch) const {
+  const double w = misWeight(mis.vertices, mis.n, s, fill(mis.n, scratch, mis.firstEmitter, h), h);
+  return w > 0.0 ? w * share(mis.n, s, cached, mis.firstEmitter, h) : 0.0;
 }
 
 StrategyRecorder::StrategyRecorder(const BidirOptions& options, const StrategyCounts& counts,
@@ -18,10 +43,10 @@ StrategyRecorder::StrategyRecorder(const BidirOptions& options, const StrategyCo
     : options_(options), images_(images), sink_(sink), counts_(counts), countScratch_(countScratch) {}
 
 void StrategyRecorder::record(int s, int t, const Spectrum& value, const MisPath& mis, const Point2& raster,
-                              bool splat) {
+                              bool splat, bool cached) {
   if (isBlack(value)) return;  // the connection functions fill `mis` for every non-black sample
-  const double w = misWeight(mis.vertices, mis.n, s, counts_.fill(mis.n, countScratch_), options_.heuristic);
-  if (observer_) observer_->observeAt(s, t, value, mis, w, raster, splat);
+  const double w = counts_.weight(mis, s, cached, options_.heuristic, countScratch_);
+  if (observer_) observer_->observeAt(s, t, value, mis, w, raster, splat, cached);
   const Spectrum weighted = value * float(w);
   const bool keep = !options_.innerOnly || (s >= 2 && t >= 2);
   if (keep) {

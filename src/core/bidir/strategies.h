@@ -13,12 +13,33 @@ namespace lp {
 namespace bidir {
 
 // Per-strategy sample counts c_s of the MIS weights (mis.h) that a configuration implies.
+//
+// s = 1 with t >= 2 may have two techniques: next-event estimation (count plainDirect) and,
+// where pcbpt's cache joins emitter vertices (cacheDirect), the cache's draws of them (count
+// cachedDirect). Their MIS densities are taken to be the same, next-event estimation's (the
+// cache's true density M q(j) p(y_0) exists only for the pool's own vertices, so a path made
+// another way could not be weighed with it; any weights that sum to one keep every technique
+// unbiased, Veach's thesis sec. 9.2), so the two merge into one term of the sweep:
+//   balance: c_1 = a + b, technique shares a / (a + b) and b / (a + b);
+//   power:   c_1^2 = a^2 + b^2, shares a^2 / (a^2 + b^2) and b^2 / (a^2 + b^2).
+// The cache's technique exists only for paths whose x_0 lies on an emitter it can join
+// (cacheCanJoinEmitter): elsewhere a = 1, b = 0.
 struct StrategyCounts {
   bool lightImage = true;  // without the light image, t = 1 takes no samples (c = 0)
   double innerCount = 1.0; // c_s of the strategies with s >= 2 and t >= 2
-  // c_0 .. c_n for a path of n vertices, written into `scratch` (n + 1 entries); nullptr when
-  // every count is one, which misWeight reads as the plain balance (or power) heuristic.
-  const double* fill(int n, double* scratch) const;
+  double plainDirect = 1.0, cachedDirect = 0.0;  // a and b above
+  // c_0 .. c_n for a path of n vertices whose x_0 lies on `first`, written into `scratch`
+  // (n + 1 entries); nullptr when every count is one, which misWeight reads as the plain
+  // balance (or power) heuristic.
+  const double* fill(int n, double* scratch, const Emitter* first = nullptr,
+                     MisHeuristic h = MisHeuristic::Balance) const;
+  // a and b for a path of n vertices whose x_0 lies on `first`.
+  void directCounts(int n, const Emitter* first, double& a, double& b) const;
+  // The share of strategy s's weight that the sample's technique takes (`cached`: made by the
+  // cache): below one only for s = 1, t >= 2 with two techniques.
+  double share(int n, int s, bool cached, const Emitter* first, MisHeuristic h) const;
+  // The weight of a sample of strategy s (misWeight times share).
+  double weight(const MisPath& mis, int s, bool cached, MisHeuristic h, double* scratch) const;
 };
 
 // Sees every sample a StrategyRecorder takes, with the full MIS view of its path: the seam
@@ -30,8 +51,9 @@ class StrategyObserver {
   virtual void observe(int s, int t, const Spectrum& value, const MisPath& mis, double weight) {}
   // The same with the sample's film position (`splat`: a light-image sample, anywhere on the
   // film), which pcbpt's pilot needs; by default it forwards to observe.
+  // `cached`: a sample of pcbpt's cache (StrategyRecorder::record).
   virtual void observeAt(int s, int t, const Spectrum& value, const MisPath& mis, double weight,
-                         const Point2& raster, bool splat) {
+                         const Point2& raster, bool splat, bool cached) {
     observe(s, t, value, mis, weight);
   }
 };
@@ -45,7 +67,9 @@ class StrategyRecorder {
   void setObserver(StrategyObserver* observer) { observer_ = observer; }
   // The unweighted sample f / p of strategy (s, t) (black: no path; otherwise `mis` holds its
   // path), at film position `raster`; splat: a light-image sample (t = 1) anywhere on the film.
-  void record(int s, int t, const Spectrum& value, const MisPath& mis, const Point2& raster, bool splat);
+  // `cached`: made by pcbpt's cache (the technique of s = 1 it is, StrategyCounts).
+  void record(int s, int t, const Spectrum& value, const MisPath& mis, const Point2& raster, bool splat,
+              bool cached = false);
   // The weighted samples kept for the pixel itself (not splatted).
   const Spectrum& pixelValue() const { return pixel_; }
   // Later samples also go to this part image of StrategyImages (-1: none; InnerOrBoundary:

@@ -35,7 +35,8 @@ struct PathVertex {
   const Emitter* emitter = nullptr;  // Emitter vertices; emissive surfaces
   const BSDF* bsdf = nullptr;        // Surface vertices
   // Sensor subpath: We * prod(f cos) / prod(pdf) up to here. Emitter subpath: Le * prod / prod;
-  // for y_0 it is 1 / (selection pmf * position density); its Le is evaluated when connecting.
+  // for y_0 it is 1 / (selection pmf * position density), for an emitter at infinity
+  // 1 / (selection pmf * direction density); its Le is evaluated when connecting.
   Spectrum beta{0.f};
   double pdfFwd = 0.0, pdfRev = 0.0;
 

@@ -114,7 +114,9 @@ int traceEmitterPath(const Scene& scene, Sampler& sampler, const WalkLimits& lim
   }
   y0.si.p = rs.ray.o;
   if (e->isInfinite()) y0.toSky = -rs.ray.d;
-  y0.beta = Spectrum(1.f / (pmf * rs.pdfPos));
+  // At infinity y_0 stands for its direction (the disk point only places the ray): a connection
+  // to it (pcbpt's cache, cacheDirect) divides by the density of that direction.
+  y0.beta = Spectrum(1.f / (pmf * (e->isInfinite() ? rs.pdfDir : rs.pdfPos)));
   y0.pdfFwd = double(pmf) * rs.pdfPos;  // refined below once the next vertex is known
   y0.pdfRev = 0.0;
   if (limits.maxVertices < 2) return 1;

@@ -2,6 +2,11 @@
 // probabilistic connection may end at: y_{s-1} with s >= 2 (s = 0 and 1 belong to the ordinary
 // strategies), a surface that scatters through a smooth lobe (a delta lobe cannot be joined)
 // and a non-black throughput (thesis, sec. 4.2: leaving the rest out cut memory to a third).
+// With `emitterVertices` (pcbpt's cacheDirect) the subpaths' y_0 join too, where the cache can
+// join their emitter (cacheCanJoinEmitter: points on surface emitters, directions of emitters
+// at infinity), so that the records' rows also rank emitter points and directions, as
+// importance caching does for next-event estimation (Georgiev et al., "Importance Caching for
+// Complex Illumination", Eurographics 2012).
 // The whole subpath is kept because the MIS weights need every vertex's densities.
 #pragma once
 #include "core/bidir/vertex.h"
@@ -23,7 +28,7 @@ class EmitterPool {
   void reset(size_t paths);
   void setPath(size_t m, const bidir::PathVertex* vertices, int count);
   // Lists the connectable vertices of all subpaths, in (path, s) order.
-  void collect();
+  void collect(bool emitterVertices = false);
 
   size_t paths() const { return paths_.size(); }
   size_t size() const { return pool_.size(); }

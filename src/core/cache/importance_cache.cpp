@@ -20,10 +20,36 @@ constexpr uint64_t EmitterStream = 0x7063627074000001ULL, SensorStream = 0x70636
                    JitterStream = 0x7063627074000003ULL;
 uint64_t streamIndex(uint32_t pass, size_t i) { return (uint64_t(pass) << 32) | uint64_t(i); }
 
+float finiteWeight(const Spectrum& v) {
+  const float w = luminance(v);
+  return w > 0.f && std::isfinite(w) ? w : 0.f;
+}
+
+float emitterWeight(const bidir::PathVertex& L, const bidir::PathVertex& R, bool recordBsdf) {
+  Vec3 dir;  // from L towards R
+  Spectrum v;
+  if (L.atInfinity()) {
+    dir = -L.toSky;
+    v = L.beta * L.emitter->evalEnvironment(L.toSky) * std::abs(glm::dot(R.si.shading.n, dir));
+  } else {
+    const Vec3 d = R.p() - L.p();
+    const float dist2 = glm::dot(d, d);
+    if (!(dist2 > 0.f)) return 0.f;
+    dir = d / std::sqrt(dist2);
+    v = L.beta * L.emitter->eval(L.si, dir) *
+        (absDot(L.ng(), dir) * std::abs(glm::dot(R.si.shading.n, dir)) / dist2);
+  }
+  if (recordBsdf) v *= R.bsdf->eval(R.si, R.si.wi, R.si.toLocal(-dir), TransportMode::Radiance);
+  return finiteWeight(v);
+}
+
 // The record's weight for one pool vertex before visibility: the luminance of the connection's
 // throughput without the record path's own prefix (thesis, eq. 3.6: only this part of the full
 // path's contribution depends on the choice of the emitter subpath).
+// For an emitter vertex y_0 the same with its emitted radiance in place of the BSDF (and, at
+// infinity, neither distance nor cosine at y_0: it stands for a direction).
 float unoccludedWeight(const bidir::PathVertex& L, const bidir::PathVertex& R, bool recordBsdf) {
+  if (L.kind == bidir::VertexKind::Emitter) return emitterWeight(L, R, recordBsdf);
   const Vec3 d = R.p() - L.p();
   const float dist2 = glm::dot(d, d);
   if (!(dist2 > 0.f)) return 0.f;
@@ -61,7 +87,8 @@ uint64_t recordRow(const Scene& scene, const EmitterPool& pool, const std::vecto
     const float w = unoccludedWeight(L, R, recordBsdf);
     sc.weights[j] = w;
     if (w > 0.f) {
-      sc.rays.push_back(spawnRayBetween(poolOffsets[j], target));
+      // Towards an emitter at infinity the ray leaves the record along the direction.
+      sc.rays.push_back(L.atInfinity() ? spawnRay(R.si, L.toSky) : spawnRayBetween(poolOffsets[j], target));
       sc.rayOwner.push_back(uint32_t(j));
     }
   }
@@ -98,7 +125,7 @@ void ImportanceCache::build(const Scene& scene, const Sampler& prototype, uint32
     sampler.startStream(EmitterStream, streamIndex(pass, m));
     pool_.setPath(m, walk.data(), bidir::traceEmitterPath(scene, sampler, s.emitterWalk, walk.data()));
   });
-  pool_.collect();
+  pool_.collect(s.emitterVertices);
   stats_.emitterSeconds = secondsSince(t0);
 
   // 2. C sensor subpaths from pixels spread evenly over the rendered window (one random offset

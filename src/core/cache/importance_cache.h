@@ -41,6 +41,7 @@ struct CacheSettings {
   bool recordBsdf = false;    // include the record's BSDF in its distribution
   Interpolation interpolation = Interpolation::Equal;
   bool streamShadowRays = true;  // a record's visibility rays as one Embree stream query
+  bool emitterVertices = false;  // the subpaths' y_0 join the pool (emitter_pool.h; pcbpt's cacheDirect)
   bidir::WalkLimits sensorWalk, emitterWalk;
 };
 

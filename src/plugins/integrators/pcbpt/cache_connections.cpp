@@ -34,7 +34,10 @@ void CacheConnections::connect(const Scene& scene, const bidir::Subpaths& paths,
   Draw draws[ConnectionChunk];
   Ray rays[ConnectionChunk];
   uint8_t blocked[ConnectionChunk];
-  for (int t = 2; t <= paths.nz && t + 1 <= maxLength; ++t) {
+  // With emitter vertices in the pool (cacheDirect) a draw may make s = 1, a path one segment
+  // shorter: the cache's technique of s = 1 must exist wherever next-event estimation does.
+  const int shortest = emitterVertices ? 1 : 2;
+  for (int t = 2; t <= paths.nz && t + shortest - 1 <= maxLength; ++t) {
     const bidir::PathVertex& C = paths.z[t - 1];
     if (!bidir::canScatterSmoothly(C)) continue;
     const cache::ConnectionMixture q = importanceCache.mixtureAt(C.p(), cache::arrivalNormal(C), rows, weights);
@@ -78,7 +81,7 @@ void CacheConnections::connect(const Scene& scene, const bidir::Subpaths& paths,
         if (!draws[i].live || blocked[r++]) continue;
         const Draw& d = draws[i];
         bidir::buildMisPath(scene, d.y, d.s, paths.z, t, d.c, mis);
-        out.record(d.s, t, d.c.value * float(double(d.times) * norm / d.q), mis, raster, false);
+        out.record(d.s, t, d.c.value * float(double(d.times) * norm / d.q), mis, raster, false, true);
       }
     }
   }

@@ -36,6 +36,18 @@ class ProbabilisticConnections final : public Integrator {
     if (!cache::parseInterpolation(interpolation, c.interpolation))
       props.fail("interpolation", "must be \"equal\", \"distance\" or \"normal\", not \"" + interpolation + "\"");
     c.streamShadowRays = props.getBool("streamShadowRays", true);
+    cacheDirect_ = props.getBool("cacheDirect", false);
+    directCountText_ = numberOrString(props, "directCount", "1");
+    if (!parseCount(directCountText_, directCount_))
+      props.fail("directCount", "must be a number in [0.001, 10000], not \"" + directCountText_ + "\"");
+    if (cacheDirect_ && options_.innerOnly) {
+      // The inner-path image must stay bdpt's integral, which a second technique of s = 1
+      // would change (its count enters every weight of the path).
+      logWarning(props.location("cacheDirect"), "cacheDirect is ignored with inner = true");
+      cacheDirect_ = false;
+    }
+    c.emitterVertices = cacheDirect_;
+    counts_.cachedDirect = cacheDirect_ ? directCount_ : 0.0;
     misCounts_ = numberOrString(props, "misCounts", "correlated");
     autoSelect_ = props.getBool("autoSelect", true);
     autoCounts_ = numberOrString(props, "autoCounts", "1,4,16,64");
@@ -85,7 +97,7 @@ class ProbabilisticConnections final : public Integrator {
       }
       candidates_.push_back(pcbpt::Candidate{false, 1.0, c.cacheRatio});
       for (double r : ratios)
-        for (double count : counts) candidates_.push_back(pcbpt::Candidate{true, count, r});
+        for (double count : counts) candidates_.push_back(pcbpt::Candidate{true, count, r, counts_.cachedDirect});
     }
     if (pilotPasses_ < 2) props.fail("pilotPasses", "must be at least 2 (a variance needs two passes)");
     if (pilotStep_ < 1) props.fail("pilotStep", "must be at least 1");
@@ -171,8 +183,12 @@ class ProbabilisticConnections final : public Integrator {
     Point2 raster;
     const Subpaths paths = traceSubpaths(scene, pixel, sampler, options_, store, raster);
     MisPath mis{store.mis, 0};
-    StrategyRecorder recorder(options_, counts_, images_, sink, store.counts);
     const bool cached = useCache_ && cache_.usable();
+    // A pass without a usable cache has no cached technique of s = 1: next-event estimation
+    // then takes all of s = 1's weight.
+    StrategyCounts counts = counts_;
+    if (!cached) counts.cachedDirect = 0.0;
+    StrategyRecorder recorder(options_, counts, images_, sink, store.counts);
     recorder.setPart(PartBdpt);
     runStrategies(scene, paths, raster, sampler, options_, cached ? StrategySet::Boundary : StrategySet::All, mis,
                   recorder);
@@ -192,6 +208,8 @@ class ProbabilisticConnections final : public Integrator {
                        {"interpolation", cache::interpolationName(settings_.interpolation)},
                        {"streamShadowRays", settings_.streamShadowRays ? "true" : "false"},
                        {"misCounts", misCounts_},
+                       {"cacheDirect", cacheDirect_ ? "true" : "false"},
+                       {"directCount", directCountText_},
                        {"autoSelect", autoSelect_ ? "true" : "false"}});
     if (autoSelect_)
       p.insert(p.end(), {{"autoCounts", autoCounts_},
@@ -210,6 +228,7 @@ class ProbabilisticConnections final : public Integrator {
        << ", uniformShare=" << settings_.uniformShare << (settings_.recordBsdf ? ", recordBsdf" : "")
        << ", interpolation=" << cache::interpolationName(settings_.interpolation)
        << ", misCounts=" << misCounts_ << (settings_.streamShadowRays ? "" : ", streamShadowRays=false");
+    if (cacheDirect_) os << ", cacheDirect, directCount=" << directCountText_;
     if (autoSelect_)
       os << ", autoSelect, autoCounts=" << autoCounts_ << ", autoCacheRatios=" << autoCacheRatios_ << ", pilotPasses=" << pilotPasses_ << ", pilotStep=" << pilotStep_;
     os << "]";
@@ -291,7 +310,7 @@ class ProbabilisticConnections final : public Integrator {
   }
 
   pcbpt::CacheConnections connector() const {
-    return pcbpt::CacheConnections{cache_, options_, connections_, settings_.emitterPaths};
+    return pcbpt::CacheConnections{cache_, options_, connections_, settings_.emitterPaths, settings_.emitterVertices};
   }
   // The two part images of `strategies`: samples of the cache's connections, and of the
   // strategies bdpt makes the same way (all of them in a pass without a cache).
@@ -301,6 +320,9 @@ class ProbabilisticConnections final : public Integrator {
   cache::CacheSettings settings_;
   int connections_ = 10;
   std::string misCounts_;
+  bool cacheDirect_ = false;
+  std::string directCountText_;
+  double directCount_ = 1.0;
   bidir::StrategyCounts counts_;
   bidir::StrategyImages images_;
   // autoSelect (pilot.h): the candidates (bdpt first), the pilot's size, what it chose.
@@ -343,6 +365,9 @@ LP_EXPORT_PLUGIN(integrator, "pcbpt", lp::ProbabilisticConnections,
                  "- streamShadowRays (boolean, true): trace a record's visibility rays as one Embree stream query\n"
                  "- misCounts (string, correlated): MIS count of the strategies s >= 2, t >= 2: correlated (one, thesis "
                  "eq. 3.7, 3.8), uncorrelated (M) or a positive number\n"
+                 "- cacheDirect (boolean, false): cache-guided next-event estimation: the cached subpaths' emitter points "
+                 "and directions join the pool, and a draw of one is a technique of s = 1 beside next-event estimation\n"
+                 "- directCount (float, 1): MIS count of that technique (next-event estimation counts one)\n"
                  "- autoSelect (boolean, true): pilot passes choose the most efficient of bdpt's strategies alone and the "
                  "cache with each count of autoCounts (least variance x cost)\n"
                  "- autoCounts (string, 1,4,16,64): the counts autoSelect tries\n"

@@ -26,7 +26,18 @@ std::string Candidate::label() const {
   if (!cache) return "bdpt";
   std::ostringstream os;
   os << "cache, innerCount " << innerCount << ", cacheRatio " << cacheRatio;
+  if (cachedDirect > 0.0) os << ", directCount " << cachedDirect;
   return os.str();
+}
+
+bidir::StrategyCounts Candidate::counts(bool lightImage) const {
+  bidir::StrategyCounts c;
+  c.lightImage = lightImage;
+  if (cache) {
+    c.innerCount = innerCount;
+    c.cachedDirect = cachedDirect;
+  }
+  return c;
 }
 
 PilotTally::PilotTally(const Vec2i& cropOffset, const Vec2i& cropSize, int step, size_t candidates)
@@ -104,7 +115,7 @@ bool PilotObserver::usable(double ratio) const {
 }
 
 void PilotObserver::observeAt(int s, int t, const Spectrum& value, const bidir::MisPath& mis, double,
-                              const Point2& raster, bool splat) {
+                              const Point2& raster, bool splat, bool cached) {
   const bool inner = s >= 2 && t >= 2;
   if (options_.innerOnly && !inner) return;
   long pixel = long(pixel_);
@@ -126,7 +137,10 @@ void PilotObserver::observeAt(int s, int t, const Spectrum& value, const bidir::
     if (phase_ == Phase::BdptInner) takes = !k.cache || !usable(k.cacheRatio);
     else if (phase_ == Phase::Cache) takes = k.cache && k.cacheRatio == cacheRatio_;
     if (!takes) continue;
-    const double w = terms.weight(k.cache ? k.innerCount : 1.0, options_.heuristic);
+    // A pass whose cache cannot connect has no cached technique of s = 1 (as the render's).
+    double a = 1.0, b = 0.0;
+    if (k.cache && usable(k.cacheRatio)) k.counts(options_.lightImage).directCounts(mis.n, mis.firstEmitter, a, b);
+    const double w = terms.weight(k.cache ? k.innerCount : 1.0, a, b, cached, options_.heuristic);
     if (w > 0.0) tally_.add(size_t(pixel), c, lum * w, splat);
   }
 }
@@ -197,7 +211,8 @@ PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotS
   std::vector<cache::ImportanceCache> caches(ratios.size());
   std::vector<CacheConnections> connectors;
   for (const cache::ImportanceCache& c : caches)
-    connectors.push_back(CacheConnections{c, setup.options, setup.connections, setup.settings.emitterPaths});
+    connectors.push_back(
+        CacheConnections{c, setup.options, setup.connections, setup.settings.emitterPaths, setup.settings.emitterVertices});
   const Film& film = scene.sensor().film();
   PilotTally tally(film.cropOffset(), film.cropSize(), setup.step, candidates.size());
   const double pixelScale = tally.pixelsPerPilotPixel();

@@ -32,7 +32,10 @@ struct Candidate {
   bool cache = true;       // false: the bdpt strategies alone, no importance cache
   double innerCount = 1.0; // with the cache: c of the strategies s >= 2, t >= 2
   double cacheRatio = 0.04;  // with the cache: its sensor paths per pass over the rendered pixels
+  double cachedDirect = 0.0; // with the cache: the count of its technique of s = 1 (cacheDirect; 0: none)
   std::string label() const;
+  // The counts this candidate renders with.
+  bidir::StrategyCounts counts(bool lightImage) const;
 };
 
 // What one pilot pass traced and computed, per phase (ray counts from the thread counters).
@@ -116,7 +119,7 @@ class PilotObserver final : public bidir::StrategyObserver {
   }
   void setPhase(Phase phase) { phase_ = phase; }
   void observeAt(int s, int t, const Spectrum& value, const bidir::MisPath& mis, double weight, const Point2& raster,
-                 bool splat) override;
+                 bool splat, bool cached) override;
 
  private:
   PilotTally& tally_;
