@@ -45,6 +45,13 @@ inline const std::vector<IntegratorUnderTest>& integratorsUnderTest() {
       // Cache-guided next-event estimation (cacheDirect): the cache's own technique of s = 1,
       // on every scene (its emitters: surface emitters and the dining room's sky at infinity).
       {"pcbpt", false, true, "pcbpt_direct", {{"autoSelect", "false"}, {"cacheDirect", "true"}}},
+      // The cache for next-event estimation alone, instead of it (the inner paths bdpt's), one
+      // draw a vertex: on the sky-lit dining room, veach-ajar's area light behind the door and
+      // the Cornell box.
+      {"pcbpt", false, true, "pcbpt_nee",
+       {{"autoSelect", "false"}, {"cacheDirect", "true"}, {"cacheInner", "false"}, {"plainDirect", "false"},
+        {"connections", "1"}},
+       {"dining-room", "veach-ajar", "cornell-box"}},
   };
   return integrators;
 }

@@ -81,7 +81,31 @@ SWEEP = [("pcbpt-M30", ["emitterPaths=30"]), ("pcbpt-M300", ["emitterPaths=300"]
          ("pcbpt-c64-C0.005", ["misCounts=64", "cacheRatio=0.005"]),
          ("pcbpt-c64-C0.0025", ["misCounts=64", "cacheRatio=0.0025"]),
          ("pcbpt-c64-C0.01-knn3", ["misCounts=64", "cacheRatio=0.01", "knn=3"]),
-         ("pcbpt-c64-C0.01-M200", ["misCounts=64", "cacheRatio=0.01", "emitterPaths=200"])]
+         ("pcbpt-c64-C0.01-M200", ["misCounts=64", "cacheRatio=0.01", "emitterPaths=200"]),
+         # cache-guided next-event estimation (cacheDirect), alone and with count 64 at ratio 0.01
+         ("pcbpt-direct", ["autoSelect=false", "cacheDirect=true"]),
+         ("pcbpt-direct-d16", ["autoSelect=false", "cacheDirect=true", "directCount=16"]),
+         ("pcbpt-c64-C0.01-fixed", ["autoSelect=false", "misCounts=64", "cacheRatio=0.01"]),
+         ("pcbpt-c64-C0.01-direct", ["autoSelect=false", "misCounts=64", "cacheRatio=0.01", "cacheDirect=true"]),
+         ("pcbpt-c64-C0.01-direct-d16",
+          ["autoSelect=false", "misCounts=64", "cacheRatio=0.01", "cacheDirect=true", "directCount=16"]),
+         ("pcbpt-auto-direct", ["autoSelect=true", "cacheDirect=true"]),
+         # the cache for next-event estimation only (cacheInner=false: the inner paths are bdpt's)
+         ("pcbpt-nee-K1", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false", "connections=1"]),
+         ("pcbpt-nee-K2", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false", "connections=2"]),
+         ("pcbpt-nee-K1-beside", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "directCount=16",
+                                  "connections=1"]),
+         ("pcbpt-nee-K1-C0.01", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false",
+                                 "connections=1", "cacheRatio=0.01"]),
+         ("pcbpt-nee-K1-C0.0025", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false",
+                                   "connections=1", "cacheRatio=0.0025"]),
+         # the lookup grid for the records (recordLookup=grid)
+         ("pcbpt-nee-K1-C0.0025-grid", ["autoSelect=false", "cacheDirect=true", "cacheInner=false",
+                                        "plainDirect=false", "connections=1", "cacheRatio=0.0025", "recordLookup=grid"]),
+         ("pcbpt-c64-C0.01-grid", ["autoSelect=false", "misCounts=64", "cacheRatio=0.01", "recordLookup=grid"]),
+         ("pcbpt-grid", ["recordLookup=grid"]),
+         ("pcbpt-nee-K1-M300", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false",
+                                "connections=1", "emitterPaths=300"])]
 SWEEP_SCENES = ["veach-ajar", "living-room-2-slit", "dining-room"]
 # label -> (integrator, its -P parameters)
 CONFIGS = {"bdpt": ("bdpt", []), "pcbpt": ("pcbpt", []), "path": ("path", [])}

@@ -107,7 +107,7 @@ Spectrum connectEmitterHit(const Scene& scene, const PathVertex* z, int t, const
 }
 
 Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& sampler, MisPath& mis,
-                       const Emitter* chosen) {
+                       const Emitter* chosen, bool skipJoinable) {
   mis.n = 0;
   const float uLight = sampler.next1D();
   const Point2 uPos = sampler.next2D();
@@ -117,7 +117,7 @@ Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& 
   const Emitter* e = chosen;
   if (e) pmf = scene.emitterPmf(*e);
   else e = scene.sampleEmitter(uLight, pmf);
-  if (!e || !(pmf > 0.f)) return Spectrum(0.f);
+  if (!e || !(pmf > 0.f) || (skipJoinable && cacheCanJoinEmitter(e))) return Spectrum(0.f);
   EmitterDirectSample ds;
   const Spectrum Li = e->sampleDirect(C.p(), uPos, ds);  // Le / pdf (solid angle)
   if (isBlack(Li)) return Spectrum(0.f);

@@ -36,24 +36,27 @@ struct MisPath {
   const Emitter* firstEmitter = nullptr;
 };
 
+// Whether pcbpt's cache can hold y_0 of emitter e as a pool vertex and join it (cacheDirect):
+// a point on a surface emitter, or a direction of an emitter at infinity that is not a delta.
+inline bool cacheCanJoinEmitter(const Emitter* e) {
+  return e && (e->isOnSurface() || (e->isInfinite() && !e->isDelta()));
+}
+
 // s = 0: z_{t-1} lies on an area emitter (emitter = its emitter) or is an Environment vertex
 // (emitter = one of the emitters at infinity). t >= 2.
 Spectrum connectEmitterHit(const Scene& scene, const PathVertex* z, int t, const Emitter& emitter, MisPath& mis);
 
 // s = 1 by next-event estimation: samples an emitter (or takes `chosen`, picked elsewhere with
 // the scene's selection pmf, e.g. by the emitter walk) and a point on it for z_{t-1} (t >= 2).
+// `skipJoinable`: make no sample (after the same random numbers) when the emitter is one pcbpt's
+// cache joins (cacheCanJoinEmitter), whose s = 1 the cache then makes alone (plainDirect = false).
 Spectrum connectDirect(const Scene& scene, const PathVertex* z, int t, Sampler& sampler, MisPath& mis,
-                       const Emitter* chosen = nullptr);
+                       const Emitter* chosen = nullptr, bool skipJoinable = false);
 
 // t = 1: y_{s-1} connected to the sensor (s >= 1). `raster` receives the film position.
 Spectrum connectSensor(const Scene& scene, const PathVertex* y, int s, Sampler& sampler, Point2& raster,
                        MisPath& mis);
 
-// Whether pcbpt's cache can hold y_0 of emitter e as a pool vertex and join it (cacheDirect):
-// a point on a surface emitter, or a direction of an emitter at infinity that is not a delta.
-inline bool cacheCanJoinEmitter(const Emitter* e) {
-  return e && (e->isOnSurface() || (e->isInfinite() && !e->isDelta()));
-}
 
 // s >= 1, t >= 2 through the two subpaths' own end vertices (for s = 1: y_0 on a surface emitter,
 // or, as pcbpt's cache joins it, y_0 of an emitter at infinity: a direction).

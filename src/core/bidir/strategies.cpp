@@ -74,7 +74,8 @@ Subpaths traceSubpaths(const Scene& scene, const Vec2i& pixel, Sampler& sampler,
 }
 
 void runStrategies(const Scene& scene, const Subpaths& paths, const Point2& raster, Sampler& sampler,
-                   const BidirOptions& options, StrategySet which, MisPath& mis, StrategyRecorder& out) {
+                   const BidirOptions& options, StrategySet which, MisPath& mis, StrategyRecorder& out,
+                   bool joinableDirect) {
   const PathVertex* z = paths.z;
   const PathVertex* y = paths.y;
   const int nz = paths.nz, ny = paths.ny;
@@ -100,9 +101,11 @@ void runStrategies(const Scene& scene, const Subpaths& paths, const Point2& rast
     // surface), so that each emitter is estimated exactly once, with the walk's selection pmf.
     if (t <= maxLength) {
       Spectrum value(0.f);
-      if (options.sampleDirect) value = connectDirect(scene, z, t, sampler, mis);
+      const bool skip = !joinableDirect;
+      if (options.sampleDirect) value = connectDirect(scene, z, t, sampler, mis, nullptr, skip);
+      else if (ny >= 1 && skip && cacheCanJoinEmitter(y[0].emitter)) value = Spectrum(0.f);
       else if (ny >= 1 && y[0].emitter->isOnSurface()) value = connectVertices(scene, y, 1, z, t, mis);
-      else if (ny >= 1) value = connectDirect(scene, z, t, sampler, mis, y[0].emitter);
+      else if (ny >= 1) value = connectDirect(scene, z, t, sampler, mis, y[0].emitter, skip);
       out.record(1, t, value, mis, raster, false);
     }
     // s >= 2: connect the two subpaths' end vertices.

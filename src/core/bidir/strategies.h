@@ -113,8 +113,11 @@ Subpaths traceSubpaths(const Scene& scene, const Vec2i& pixel, Sampler& sampler,
 // Evaluates the strategies of `which` with s + t - 1 <= maxDepth and hands each sample to
 // `out`; `raster` is the pixel sample's film position. The order of the sampler's draws is
 // fixed (t = 2 .. nz with s = 0, 1, 2, ..., then t = 1), so images are reproducible.
+// `joinableDirect` false: no s = 1 sample for emitters pcbpt's cache joins (its plainDirect = false:
+// the cache's draws make those alone; their plain count is zero).
 void runStrategies(const Scene& scene, const Subpaths& paths, const Point2& raster, Sampler& sampler,
-                   const BidirOptions& options, StrategySet which, MisPath& mis, StrategyRecorder& out);
+                   const BidirOptions& options, StrategySet which, MisPath& mis, StrategyRecorder& out,
+                   bool joinableDirect = true);
 
 }  // namespace bidir
 }  // namespace lp

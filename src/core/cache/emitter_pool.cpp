@@ -13,14 +13,14 @@ void EmitterPool::setPath(size_t m, const bidir::PathVertex* vertices, int count
   paths_[m].assign(vertices, vertices + count);
 }
 
-void EmitterPool::collect(bool emitterVertices) {
+void EmitterPool::collect(bool emitterVertices, bool innerVertices) {
   pool_.clear();
   for (size_t m = 0; m < paths_.size(); ++m) {
     if (emitterVertices && !paths_[m].empty()) {
       const bidir::PathVertex& y0 = paths_[m][0];
       if (bidir::cacheCanJoinEmitter(y0.emitter) && !isBlack(y0.beta)) pool_.push_back(PoolVertex{uint32_t(m), 1});
     }
-    for (size_t i = 1; i < paths_[m].size(); ++i) {
+    for (size_t i = 1; innerVertices && i < paths_[m].size(); ++i) {
       const bidir::PathVertex& v = paths_[m][i];
       if (bidir::canScatterSmoothly(v) && !isBlack(v.beta)) pool_.push_back(PoolVertex{uint32_t(m), uint32_t(i + 1)});
     }

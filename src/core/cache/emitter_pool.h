@@ -28,7 +28,8 @@ class EmitterPool {
   void reset(size_t paths);
   void setPath(size_t m, const bidir::PathVertex* vertices, int count);
   // Lists the connectable vertices of all subpaths, in (path, s) order.
-  void collect(bool emitterVertices = false);
+  // `innerVertices` false: only the y_0 (pcbpt's cacheInner = false).
+  void collect(bool emitterVertices = false, bool innerVertices = true);
 
   size_t paths() const { return paths_.size(); }
   size_t size() const { return pool_.size(); }

@@ -125,7 +125,7 @@ void ImportanceCache::build(const Scene& scene, const Sampler& prototype, uint32
     sampler.startStream(EmitterStream, streamIndex(pass, m));
     pool_.setPath(m, walk.data(), bidir::traceEmitterPath(scene, sampler, s.emitterWalk, walk.data()));
   });
-  pool_.collect(s.emitterVertices);
+  pool_.collect(s.emitterVertices, s.innerVertices);
   stats_.emitterSeconds = secondsSince(t0);
 
   // 2. C sensor subpaths from pixels spread evenly over the rendered window (one random offset
@@ -176,6 +176,7 @@ void ImportanceCache::build(const Scene& scene, const Sampler& prototype, uint32
   std::vector<CacheRecord> records(R);
   for (size_t r = 0; r < R; ++r) records[r] = CacheRecord{recordVertices[r].p(), arrivalNormal(recordVertices[r])};
   records_.build(std::move(records));
+  if (s.gridCellsPerRecord > 0.0) records_.buildGrid(s.knn, s.gridCellsPerRecord);
   stats_.cdfSeconds = secondsSince(t0);
 
   for (uint64_t n : rays) stats_.shadowRays += n;

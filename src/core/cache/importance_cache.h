@@ -42,6 +42,10 @@ struct CacheSettings {
   Interpolation interpolation = Interpolation::Equal;
   bool streamShadowRays = true;  // a record's visibility rays as one Embree stream query
   bool emitterVertices = false;  // the subpaths' y_0 join the pool (emitter_pool.h; pcbpt's cacheDirect)
+  bool innerVertices = true;     // their vertices s >= 2 do (false: pcbpt's cacheInner = false)
+  // Queries take the knn records of their lookup-grid cell (record_index.h) with about this many
+  // cells a record; 0: the kd-tree's own knn search (the thesis).
+  double gridCellsPerRecord = 0.0;
   bidir::WalkLimits sensorWalk, emitterWalk;
 };
 

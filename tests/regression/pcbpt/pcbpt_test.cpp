@@ -107,6 +107,28 @@ TEST(PcbptIntegrator, TheUniformShareKeepsACacheThatMissesARegionUnbiased) {
   EXPECT_LT(without.meanRatio, 0.9) << without.report;
 }
 
+// Cache-guided next-event estimation (cacheDirect) on the same scene, direct light only
+// (maxDepth 2): with directCount 1000 the cache's draws of emitter points carry nearly all of
+// s = 1's weight, and corridor A's lamp is invisible from room B, where the few records lie. With
+// the uniform share the image is bdpt's; without it the corridor's direct light is lost. A wrong
+// density of the cached emitter points (their beta, the K M q normalisation) or a count that
+// weighed the technique where it cannot sample fails the first comparison.
+TEST(PcbptIntegrator, CacheGuidedNextEventEstimationStaysUnbiasedWhereTheCacheMissesALamp) {
+  const Defines d{{"width", "48"}, {"height", "48"}, {"maxDepth", "2"}};
+  const std::string sparse = R"(<float name="cacheRatio" value="0.0005"/><boolean name="autoSelect" value="false"/>)"
+                             R"(<boolean name="cacheDirect" value="true"/><float name="directCount" value="1000"/>)";
+  const Image b1 = renderFile("bdpt", strip(), d, "", 128, 31).image;
+  const Image b2 = renderFile("bdpt", strip(), d, "", 128, 32).image;
+  auto pcbpt = [&](const std::string& u, uint64_t seed) {
+    return renderFile("pcbpt", strip(), d, sparse + "<float name=\"uniformShare\" value=\"" + u + "\"/>", 64, seed).image;
+  };
+  const Agreement withShare = compare(pcbpt("0.25", 1), pcbpt("0.25", 2), b1, b2);
+  EXPECT_TRUE(withShare.pass) << withShare.report;
+  const Agreement without = compare(pcbpt("0", 1), pcbpt("0", 2), b1, b2);
+  EXPECT_FALSE(without.pass) << without.report;
+  EXPECT_LT(without.meanRatio, 0.97) << without.report;
+}
+
 // Inner paths are made by the cache in pcbpt and by the pixel's own emitter subpath in bdpt;
 // with the same (balance) weights over all strategies both converge to the same image.
 TEST(PcbptIntegrator, InnerPathsEqualBdptsInnerPaths) {
@@ -252,6 +274,9 @@ TEST(PcbptIntegrator, BadParametersAreErrorsAtTheirLine) {
       {R"(<boolean name="autoSelect" value="true"/><string name="autoCacheRatios" value="0.01,2"/>)", "autoCacheRatios"},
       {R"(<boolean name="autoSelect" value="true"/><string name="autoCounts" value="1,4,"/>)", "autoCounts"},
       {R"(<string name="interpolation" value="nearest"/>)", "interpolation"},
+      {R"(<boolean name="cacheDirect" value="true"/><string name="directCount" value="0"/>)", "directCount"},
+      {R"(<string name="directCount" value="many"/>)", "directCount"},
+      {R"(<float name="directCount" value="20000"/>)", "directCount"},
   };
   for (const auto& [params, name] : bad) {
     try {

@@ -5,12 +5,33 @@
 // noise, so the counts themselves are pinned here.
 #include "core/bidir/mis.h"
 #include "core/bidir/strategies.h"
+#include "core/emitter/emitter.h"
 #include <gtest/gtest.h>
 #include <random>
 #include <vector>
 
 using lp::bidir::MisVertex;
 using lp::bidir::StrategyCounts;
+
+namespace {
+// An emitter that is only its flags: all that the counts ask of the emitter x_0 lies on.
+class FlagsOnly final : public lp::Emitter {
+ public:
+  explicit FlagsOnly(uint32_t flags) { flags_ = flags; }
+  lp::Spectrum sampleDirect(const lp::Point3&, const lp::Point2&, lp::EmitterDirectSample&) const override {
+    return lp::Spectrum(0.f);
+  }
+  float pdfDirect(const lp::Point3&, const lp::EmitterDirectSample&) const override { return 0.f; }
+  lp::Spectrum sampleRay(const lp::Point2&, const lp::Point2&, lp::EmitterRaySample&) const override {
+    return lp::Spectrum(0.f);
+  }
+  void pdfRay(const lp::Point3&, const lp::Normal3&, const lp::Vec3&, float& pos, float& dir) const override {
+    pos = dir = 0.f;
+  }
+  lp::Spectrum power() const override { return lp::Spectrum(1.f); }
+  std::string toString() const override { return "FlagsOnly"; }
+};
+}  // namespace
 
 namespace {
 // A path of 2 to 11 vertices with densities over 15 decades, 10% delta vertices, and a pinhole
@@ -101,4 +122,100 @@ TEST(StrategyCounts, SplitTermsGiveTheWeightOfEveryInnerCount) {
       }
   }
   EXPECT_GT(checked, 20000);
+}
+
+// pcbpt's cacheDirect adds a second technique of s = 1, t >= 2 (the cache's draws of emitter
+// points), merged into s = 1's term (StrategyCounts). Over every strategy and both techniques
+// the weights of a path sum to one, under both heuristics and several counts, for paths whose
+// x_0 lies on an emitter the cache can join (a surface emitter, a sky); for one it cannot join
+// (a point light, a directional light) the cached technique weighs nothing and the plain ones
+// still sum to one. Leaving the cached technique out of a weight, or giving it weight where it
+// cannot sample, fails here.
+TEST(StrategyCounts, WeightsOfEveryTechniqueSumToOneWithTheCachesNextEventEstimation) {
+  using lp::EmitterFlag::DeltaDirection;
+  using lp::EmitterFlag::DeltaPosition;
+  using lp::EmitterFlag::Infinite;
+  using lp::EmitterFlag::Surface;
+  const FlagsOnly area(Surface), sky(Infinite), point(DeltaPosition), sun(DeltaDirection | Infinite);
+  const FlagsOnly* emitters[] = {&area, &sky, &point, &sun};
+  struct Config {
+    bool lightImage;
+    double inner, direct;
+  };
+  const Config configs[] = {{true, 1.0, 1.0}, {true, 64.0, 1.0}, {true, 64.0, 16.0}, {false, 1.0, 16.0},
+                            {true, 1.0, 0.25}, {true, 4.0, 1000.0}};
+  const lp::bidir::MisHeuristic heuristics[] = {lp::bidir::MisHeuristic::Balance, lp::bidir::MisHeuristic::Power};
+  std::mt19937_64 rng(17);
+  int checked = 0, shared = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    std::vector<MisVertex> x = randomPath(rng);
+    const int n = int(x.size());
+    for (const FlagsOnly* e : emitters)
+      for (const Config& cfg : configs)
+        for (const auto h : heuristics) {
+          StrategyCounts c;
+          c.lightImage = cfg.lightImage;
+          c.innerCount = cfg.inner;
+          c.cachedDirect = cfg.direct;
+          lp::bidir::MisPath mis{x.data(), n};
+          mis.firstEmitter = e;
+          double scratch[16];
+          double sum = 0.0, cachedShare = 0.0;
+          for (int s = 0; s <= n; ++s) {
+            sum += c.weight(mis, s, false, h, scratch);
+            const double cached = c.weight(mis, s, true, h, scratch);
+            if (s != 1 || n < 3 || !lp::bidir::cacheCanJoinEmitter(e)) {
+              if (s != 1 || n < 3) EXPECT_EQ(cached, c.weight(mis, s, false, h, scratch)) << "s=" << s;
+              else EXPECT_EQ(cached, 0.0) << "n=" << n << ": the cache cannot join this emitter";
+              continue;
+            }
+            cachedShare += cached;
+          }
+          if (!(sum + cachedShare > 0.0)) continue;
+          EXPECT_NEAR(sum + cachedShare, 1.0, 1e-9) << "n=" << n << " inner=" << cfg.inner << " direct=" << cfg.direct;
+          ++checked;
+          if (cachedShare > 1e-6) ++shared;
+        }
+  }
+  EXPECT_GT(checked, 50000);
+  EXPECT_GT(shared, 10000);  // the cached technique does take weight
+}
+
+// The pilot weighs one sample under every candidate through misTerms: with the cached technique
+// of s = 1, its weight must be StrategyCounts::weight's for each count pair and technique.
+TEST(StrategyCounts, SplitTermsGiveTheWeightWithTheCachesNextEventEstimation) {
+  const FlagsOnly area(lp::EmitterFlag::Surface);
+  std::mt19937_64 rng(23);
+  const double innerCounts[] = {1.0, 16.0, 64.0}, directCounts[] = {0.0, 1.0, 16.0, 0.5};
+  const lp::bidir::MisHeuristic heuristics[] = {lp::bidir::MisHeuristic::Balance, lp::bidir::MisHeuristic::Power};
+  int checked = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    std::vector<MisVertex> x = randomPath(rng);
+    const int n = int(x.size());
+    lp::bidir::MisPath mis{x.data(), n};
+    mis.firstEmitter = &area;
+    for (const bool lightImage : {true, false})
+      for (const auto h : heuristics) {
+        double base[16], scratch[16];
+        const double* ones = StrategyCounts{lightImage, 1.0}.fill(n, base);
+        for (int s = 0; s <= n; ++s) {
+          const lp::bidir::MisTerms terms = lp::bidir::misTerms(x.data(), n, s, ones, h);
+          for (const double ci : innerCounts)
+            for (const double cd : directCounts)
+              for (const bool cached : {false, true}) {
+                StrategyCounts c;
+                c.lightImage = lightImage;
+                c.innerCount = ci;
+                c.cachedDirect = cd;
+                double a = 1.0, b = 0.0;
+                c.directCounts(n, &area, a, b);
+                const double expected = c.weight(mis, s, cached, h, scratch);
+                const double got = terms.weight(ci, a, b, cached && s == 1, h);
+                EXPECT_NEAR(got, expected, 1e-12 + 1e-9 * expected) << "n=" << n << " s=" << s << " cd=" << cd;
+                if (expected > 0.0) ++checked;
+              }
+        }
+      }
+  }
+  EXPECT_GT(checked, 50000);
 }

@@ -36,7 +36,18 @@ class ProbabilisticConnections final : public Integrator {
     if (!cache::parseInterpolation(interpolation, c.interpolation))
       props.fail("interpolation", "must be \"equal\", \"distance\" or \"normal\", not \"" + interpolation + "\"");
     c.streamShadowRays = props.getBool("streamShadowRays", true);
+    recordLookup_ = props.getString("recordLookup", "grid");
+    if (recordLookup_ == "grid") c.gridCellsPerRecord = 8.0;
+    else if (recordLookup_ != "kdtree")
+      props.fail("recordLookup", "must be \"kdtree\" or \"grid\", not \"" + recordLookup_ + "\"");
     cacheDirect_ = props.getBool("cacheDirect", false);
+    plainDirect_ = props.getBool("plainDirect", true);
+    autoDirect_ = props.getBool("autoDirect", false);
+    directRatio_ = double(props.getFloat("directCacheRatio", 0.0025f));
+    if (!(directRatio_ > 0.0 && directRatio_ <= 1.0)) props.fail("directCacheRatio", "must lie in (0, 1]");
+    c.innerVertices = props.getBool("cacheInner", true);
+    if (!cacheDirect_ && !plainDirect_) props.fail("plainDirect", "false needs cacheDirect = true (s = 1 would have no technique)");
+    if (!cacheDirect_ && !c.innerVertices) props.fail("cacheInner", "false needs cacheDirect = true (the cache would make nothing)");
     directCountText_ = numberOrString(props, "directCount", "1");
     if (!parseCount(directCountText_, directCount_))
       props.fail("directCount", "must be a number in [0.001, 10000], not \"" + directCountText_ + "\"");
@@ -45,9 +56,13 @@ class ProbabilisticConnections final : public Integrator {
       // would change (its count enters every weight of the path).
       logWarning(props.location("cacheDirect"), "cacheDirect is ignored with inner = true");
       cacheDirect_ = false;
+      plainDirect_ = true;
+      c.innerVertices = true;
     }
+    if (options_.innerOnly) autoDirect_ = false;  // likewise
     c.emitterVertices = cacheDirect_;
     counts_.cachedDirect = cacheDirect_ ? directCount_ : 0.0;
+    counts_.plainDirect = plainDirect_ ? 1.0 : 0.0;
     misCounts_ = numberOrString(props, "misCounts", "correlated");
     autoSelect_ = props.getBool("autoSelect", true);
     autoCounts_ = numberOrString(props, "autoCounts", "1,4,16,64");
@@ -74,8 +89,6 @@ class ProbabilisticConnections final : public Integrator {
     else if (!parseCount(misCounts_, counts_.innerCount))
       props.fail("misCounts", "must be \"correlated\", \"uncorrelated\" or a number in [0.001, 10000], not \"" +
                                   misCounts_ + "\"");
-    configuredCount_ = counts_.innerCount;
-    configuredRatio_ = c.cacheRatio;
     // The lists are checked whether autoSelect is on or not: a bad value is never silently kept.
     std::vector<double> counts, ratios{c.cacheRatio}, more;
     if (!parseList(autoCounts_, counts))
@@ -95,14 +108,22 @@ class ProbabilisticConnections final : public Integrator {
         counts = {1.0};
         autoCounts_ = "1";
       }
+      // With cacheDirect, each such cache also makes its technique of s = 1, and a cache of
+      // emitter points alone (the inner paths bdpt's) is a candidate at each ratio too.
       candidates_.push_back(pcbpt::Candidate{false, 1.0, c.cacheRatio});
-      for (double r : ratios)
-        for (double count : counts) candidates_.push_back(pcbpt::Candidate{true, count, r, counts_.cachedDirect});
+      if (c.innerVertices)
+        for (double r : ratios)
+          for (double count : counts)
+            candidates_.push_back(pcbpt::Candidate{true, count, r, counts_.cachedDirect, true, plainDirect_});
+      if (autoDirect_)
+        candidates_.push_back(pcbpt::Candidate{true, 1.0, directRatio_, 1.0, false, false, 1});
     }
     if (pilotPasses_ < 2) props.fail("pilotPasses", "must be at least 2 (a variance needs two passes)");
     if (pilotStep_ < 1) props.fail("pilotStep", "must be at least 1");
     c.sensorWalk = {options_.sensorVertices(), options_.rrDepth};
     c.emitterWalk = {options_.emitterVertices(), options_.rrDepth};
+    configuredSettings_ = settings_;
+    configuredCounts_ = counts_;
   }
 
   void preprocess(const Scene& scene, const Sampler& prototype) override {
@@ -111,10 +132,11 @@ class ProbabilisticConnections final : public Integrator {
     saidWhy_ = false;
     totals_ = Totals{};
     useCache_ = true;
-    counts_.innerCount = configuredCount_;
-    settings_.cacheRatio = configuredRatio_;
+    counts_ = configuredCounts_;
+    settings_ = configuredSettings_;
+    chosenConnections_ = connections_;
     choice_.clear();
-    if (autoSelect_ && options_.maxLength() >= 3) choose(scene, prototype);
+    if (autoSelect_ && options_.maxLength() >= shortestCachedPath()) choose(scene, prototype);
   }
 
   void beginPass(const Scene& scene, uint32_t pass, const Sampler& prototype) override {
@@ -122,9 +144,11 @@ class ProbabilisticConnections final : public Integrator {
       Clock::time_point& start;
       ~PixelClock() { start = Clock::now(); }
     } startPixels{pixelStart_};
-    if (options_.maxLength() < 3) {
-      // No path of at most two segments has a strategy with s >= 2 and t >= 2.
-      sayOnce("paths of at most 2 segments (maxDepth) have no strategy the cache could make");
+    if (options_.maxLength() < shortestCachedPath()) {
+      // No path of at most two segments has a strategy with s >= 2 and t >= 2 (nor one of one
+      // segment a cached technique of s = 1, t >= 2).
+      sayOnce("paths of at most " + std::to_string(options_.maxLength()) +
+              " segments (maxDepth) have no strategy the cache could make");
       return;
     }
     if (!useCache_) return;  // autoSelect chose bdpt's strategies alone
@@ -140,7 +164,7 @@ class ProbabilisticConnections final : public Integrator {
     totals_.cdfSeconds += st.cdfSeconds;
     if (!cache_.usable())
       sayOnce(cache_.stats().records == 0 ? "no sensor vertex t >= 2 that a connection can end at"
-                                          : "no cached emitter vertex s >= 2 that a connection can end at");
+                                          : "no cached emitter vertex that a connection can end at");
   }
 
   void endPass(const Scene&, uint32_t) override {
@@ -158,7 +182,7 @@ class ProbabilisticConnections final : public Integrator {
     };
     std::vector<std::pair<std::string, std::string>> stats;
     if (autoSelect_) {
-      stats.push_back({"autoChoice", choice_.empty() ? "none (maxDepth below 3)" : choice_});
+      stats.push_back({"autoChoice", choice_.empty() ? "none (maxDepth too small for the cache)" : choice_});
       stats.push_back({"autoCandidates", candidateReport_});
       stats.push_back({"autoWorkPerPass", workReport_});
       stats.push_back({"secondsPilot", num(pilotSeconds_)});
@@ -187,11 +211,16 @@ class ProbabilisticConnections final : public Integrator {
     // A pass without a usable cache has no cached technique of s = 1: next-event estimation
     // then takes all of s = 1's weight.
     StrategyCounts counts = counts_;
-    if (!cached) counts.cachedDirect = 0.0;
+    if (!cached) {
+      counts.cachedDirect = 0.0;
+      counts.plainDirect = 1.0;
+    }
     StrategyRecorder recorder(options_, counts, images_, sink, store.counts);
     recorder.setPart(PartBdpt);
-    runStrategies(scene, paths, raster, sampler, options_, cached ? StrategySet::Boundary : StrategySet::All, mis,
-                  recorder);
+    // With cacheInner = false the cache makes s = 1 alone and the inner paths are bdpt's.
+    const bool cacheMakesInner = cached && settings_.innerVertices;
+    runStrategies(scene, paths, raster, sampler, options_, cacheMakesInner ? StrategySet::Boundary : StrategySet::All,
+                  mis, recorder, counts.plainDirect > 0.0);
     recorder.setPart(PartCache);
     if (cached) connector().connect(scene, paths, raster, sampler, mis, recorder);
     sink.add(raster, recorder.pixelValue());
@@ -201,7 +230,7 @@ class ProbabilisticConnections final : public Integrator {
     auto p = options_.parameters();
     p.insert(p.end(), {{"emitterPaths", std::to_string(settings_.emitterPaths)},
                        {"connections", std::to_string(connections_)},
-                       {"cacheRatio", std::to_string(configuredRatio_)},
+                       {"cacheRatio", std::to_string(configuredSettings_.cacheRatio)},
                        {"knn", std::to_string(settings_.knn)},
                        {"uniformShare", std::to_string(settings_.uniformShare)},
                        {"recordBsdf", settings_.recordBsdf ? "true" : "false"},
@@ -210,9 +239,14 @@ class ProbabilisticConnections final : public Integrator {
                        {"misCounts", misCounts_},
                        {"cacheDirect", cacheDirect_ ? "true" : "false"},
                        {"directCount", directCountText_},
+                       {"plainDirect", plainDirect_ ? "true" : "false"},
+                       {"recordLookup", recordLookup_},
+                       {"cacheInner", settings_.innerVertices ? "true" : "false"},
                        {"autoSelect", autoSelect_ ? "true" : "false"}});
     if (autoSelect_)
       p.insert(p.end(), {{"autoCounts", autoCounts_},
+                         {"autoDirect", autoDirect_ ? "true" : "false"},
+                         {"directCacheRatio", std::to_string(directRatio_)},
                          {"autoCacheRatios", autoCacheRatios_},
                          {"pilotPasses", std::to_string(pilotPasses_)},
                          {"pilotStep", std::to_string(pilotStep_)}});
@@ -224,11 +258,14 @@ class ProbabilisticConnections final : public Integrator {
   std::string toString() const override {
     std::ostringstream os;
     os << "pcbpt[" << options_.describe() << ", emitterPaths=" << settings_.emitterPaths
-       << ", connections=" << connections_ << ", cacheRatio=" << configuredRatio_ << ", knn=" << settings_.knn
+       << ", connections=" << connections_ << ", cacheRatio=" << configuredSettings_.cacheRatio << ", knn=" << settings_.knn
        << ", uniformShare=" << settings_.uniformShare << (settings_.recordBsdf ? ", recordBsdf" : "")
        << ", interpolation=" << cache::interpolationName(settings_.interpolation)
        << ", misCounts=" << misCounts_ << (settings_.streamShadowRays ? "" : ", streamShadowRays=false");
-    if (cacheDirect_) os << ", cacheDirect, directCount=" << directCountText_;
+    if (recordLookup_ != "grid") os << ", recordLookup=" << recordLookup_;
+    if (cacheDirect_)
+      os << ", cacheDirect, directCount=" << directCountText_ << (plainDirect_ ? "" : ", plainDirect=false")
+         << (settings_.innerVertices ? "" : ", cacheInner=false");
     if (autoSelect_)
       os << ", autoSelect, autoCounts=" << autoCounts_ << ", autoCacheRatios=" << autoCacheRatios_ << ", pilotPasses=" << pilotPasses_ << ", pilotStep=" << pilotStep_;
     os << "]";
@@ -236,6 +273,10 @@ class ProbabilisticConnections final : public Integrator {
   }
 
  private:
+  // The shortest path (in segments) with a strategy the cache makes: s = 2, t = 2, or with
+  // cacheDirect s = 1, t = 2.
+  int shortestCachedPath() const { return cacheDirect_ ? 2 : 3; }
+
   void sayOnce(const std::string& why) {
     if (saidWhy_) return;
     saidWhy_ = true;
@@ -298,7 +339,14 @@ class ProbabilisticConnections final : public Integrator {
     const pcbpt::Candidate& chosen = candidates_[outcome.chosen];
     useCache_ = chosen.cache;
     counts_.innerCount = chosen.cache ? chosen.innerCount : 1.0;
-    if (chosen.cache) settings_.cacheRatio = chosen.cacheRatio;
+    if (chosen.cache) {
+      settings_.cacheRatio = chosen.cacheRatio;
+      settings_.emitterVertices = chosen.cachedDirect > 0.0;
+      settings_.innerVertices = chosen.cacheInner;
+      counts_.cachedDirect = chosen.cachedDirect;
+      counts_.plainDirect = chosen.plainDirect ? 1.0 : 0.0;
+      if (chosen.connections > 0) chosenConnections_ = chosen.connections;
+    }
     choice_ = chosen.label();
     candidateReport_ = outcome.candidates;
     workReport_ = outcome.work;
@@ -310,7 +358,8 @@ class ProbabilisticConnections final : public Integrator {
   }
 
   pcbpt::CacheConnections connector() const {
-    return pcbpt::CacheConnections{cache_, options_, connections_, settings_.emitterPaths, settings_.emitterVertices};
+    return pcbpt::CacheConnections{cache_, options_, chosenConnections_, settings_.emitterPaths,
+                                   settings_.emitterVertices};
   }
   // The two part images of `strategies`: samples of the cache's connections, and of the
   // strategies bdpt makes the same way (all of them in a pass without a cache).
@@ -320,7 +369,11 @@ class ProbabilisticConnections final : public Integrator {
   cache::CacheSettings settings_;
   int connections_ = 10;
   std::string misCounts_;
-  bool cacheDirect_ = false;
+  bool cacheDirect_ = false, plainDirect_ = true;
+  bool autoDirect_ = false;  // autoSelect also tries the cache for next-event estimation alone
+  double directRatio_ = 0.0025;  // its cache ratio (one connection a vertex, no plain next-event estimation)
+  int chosenConnections_ = 10;   // K as autoSelect chose it
+  std::string recordLookup_;
   std::string directCountText_;
   double directCount_ = 1.0;
   bidir::StrategyCounts counts_;
@@ -328,7 +381,9 @@ class ProbabilisticConnections final : public Integrator {
   // autoSelect (pilot.h): the candidates (bdpt first), the pilot's size, what it chose.
   bool autoSelect_ = false;
   std::string autoCounts_, autoCacheRatios_;
-  double configuredCount_ = 1.0, configuredRatio_ = 0.04;  // before autoSelect's choice
+  // The settings and counts as configured, before autoSelect's choice (restored for each render).
+  cache::CacheSettings configuredSettings_;
+  bidir::StrategyCounts configuredCounts_;
   int pilotPasses_ = 4, pilotStep_ = 4;
   std::vector<pcbpt::Candidate> candidates_;
   bool useCache_ = true;
@@ -363,14 +418,23 @@ LP_EXPORT_PLUGIN(integrator, "pcbpt", lp::ProbabilisticConnections,
                  "- interpolation (string, equal): weights of the knn records of a query: equal (thesis), distance "
                  "(1 - d^2 / 2 d_max^2) or normal (max(0, n . n_k))\n"
                  "- streamShadowRays (boolean, true): trace a record's visibility rays as one Embree stream query\n"
+                 "- recordLookup (string, grid): how a query finds its knn records: grid (those nearest the centre of its "
+                 "lookup-grid cell, found once a pass: about 8 cells a record) or kdtree (the thesis: its own nearest)\n"
                  "- misCounts (string, correlated): MIS count of the strategies s >= 2, t >= 2: correlated (one, thesis "
                  "eq. 3.7, 3.8), uncorrelated (M) or a positive number\n"
                  "- cacheDirect (boolean, false): cache-guided next-event estimation: the cached subpaths' emitter points "
                  "and directions join the pool, and a draw of one is a technique of s = 1 beside next-event estimation\n"
                  "- directCount (float, 1): MIS count of that technique (next-event estimation counts one)\n"
+                 "- plainDirect (boolean, true): with cacheDirect, also next-event estimation to the emitters the cache "
+                 "joins (false: the cache's draws alone make their s = 1)\n"
+                 "- cacheInner (boolean, true): the cache makes the strategies s >= 2, t >= 2 (false, with cacheDirect: "
+                 "it holds emitter points only, and those paths are bdpt's)\n"
                  "- autoSelect (boolean, true): pilot passes choose the most efficient of bdpt's strategies alone and the "
                  "cache with each count of autoCounts (least variance x cost)\n"
                  "- autoCounts (string, 1,4,16,64): the counts autoSelect tries\n"
                  "- autoCacheRatios (string, 0.01): cache ratios autoSelect tries besides cacheRatio\n"
+                 "- autoDirect (boolean, false): autoSelect also tries the cache for next-event estimation alone (emitter "
+                 "points only, one draw a vertex instead of next-event estimation, the inner paths bdpt's)\n"
+                 "- directCacheRatio (float, 0.0025): that candidate's cache ratio\n"
                  "- pilotPasses (integer, 4): autoSelect's pilot passes (at least 2; thrown away)\n"
                  "- pilotStep (integer, 4): the pilot renders every pilotStep-th pixel in x and y")

@@ -27,6 +27,9 @@ std::string Candidate::label() const {
   std::ostringstream os;
   os << "cache, innerCount " << innerCount << ", cacheRatio " << cacheRatio;
   if (cachedDirect > 0.0) os << ", directCount " << cachedDirect;
+  if (!plainDirect) os << ", plainDirect false";
+  if (!cacheInner) os << ", cacheInner false";
+  if (connections > 0) os << ", connections " << connections;
   return os.str();
 }
 
@@ -36,6 +39,7 @@ bidir::StrategyCounts Candidate::counts(bool lightImage) const {
   if (cache) {
     c.innerCount = innerCount;
     c.cachedDirect = cachedDirect;
+    c.plainDirect = plainDirect ? 1.0 : 0.0;
   }
   return c;
 }
@@ -103,16 +107,9 @@ double PilotTally::mean(size_t candidate) const {
 }
 
 PilotObserver::PilotObserver(PilotTally& tally, const std::vector<Candidate>& candidates,
-                             const bidir::BidirOptions& options, float splatScale)
-    : tally_(tally), candidates_(candidates), options_(options), splatScale_(splatScale),
+                             const std::vector<size_t>& kinds, const bidir::BidirOptions& options, float splatScale)
+    : tally_(tally), candidates_(candidates), kinds_(kinds), options_(options), splatScale_(splatScale),
       counts_(2 * bidir::MaxSubpathVertices + 2) {}
-
-bool PilotObserver::usable(double ratio) const {
-  if (usable_)
-    for (const auto& [r, ok] : *usable_)
-      if (r == ratio) return ok;
-  return false;
-}
 
 void PilotObserver::observeAt(int s, int t, const Spectrum& value, const bidir::MisPath& mis, double,
                               const Point2& raster, bool splat, bool cached) {
@@ -131,15 +128,17 @@ void PilotObserver::observeAt(int s, int t, const Spectrum& value, const bidir::
   for (size_t c = 0; c < candidates_.size(); ++c) {
     const Candidate& k = candidates_[c];
     // Which candidate makes this sample: the boundary strategies all of them; bdpt's own inner
-    // connections the candidate without cache (every candidate in a pass whose cache is
-    // unusable, which renders with bdpt's strategies); the cache's connections the others.
+    // connections the candidate without cache, those whose cache makes s = 1 only, and every
+    // candidate in a pass whose cache is unusable (which renders with bdpt's strategies); the
+    // cache's connections the candidates of that cache.
+    const bool cacheOn = k.cache && usable(kinds_[c]);
     bool takes = true;
-    if (phase_ == Phase::BdptInner) takes = !k.cache || !usable(k.cacheRatio);
-    else if (phase_ == Phase::Cache) takes = k.cache && k.cacheRatio == cacheRatio_;
+    if (phase_ == Phase::BdptInner) takes = !cacheOn || !k.cacheInner;
+    else if (phase_ == Phase::Cache) takes = k.cache && kinds_[c] == kind_;
     if (!takes) continue;
     // A pass whose cache cannot connect has no cached technique of s = 1 (as the render's).
     double a = 1.0, b = 0.0;
-    if (k.cache && usable(k.cacheRatio)) k.counts(options_.lightImage).directCounts(mis.n, mis.firstEmitter, a, b);
+    if (cacheOn) k.counts(options_.lightImage).directCounts(mis.n, mis.firstEmitter, a, b);
     const double w = terms.weight(k.cache ? k.innerCount : 1.0, a, b, cached, options_.heuristic);
     if (w > 0.0) tally_.add(size_t(pixel), c, lum * w, splat);
   }
@@ -158,10 +157,10 @@ constexpr uint64_t PilotStream = 0x7063627074000010ULL;
 // One pilot pixel sample: the pixel's own subpaths, bdpt's strategies (the boundary ones, then
 // the inner ones) and the cache's connections, each phase's rays counted; what every candidate
 // would have made of them goes to the tally through the observer.
-// `caches` holds one cache per distinct ratio (`ratios`), `work` one tally per cache.
+// `caches` holds one cache per distinct kind, `work` one tally per cache.
 void pilotSample(const Scene& scene, const PilotSetup& setup, const std::vector<CacheConnections>& caches,
-                 const std::vector<double>& ratios, size_t index, const Vec2i& pixel, Sampler& sampler,
-                 PilotObserver& observer, const PilotObserver::Usable& usable, std::vector<PilotWork>& work) {
+                 size_t index, const Vec2i& pixel, Sampler& sampler, PilotObserver& observer,
+                 const PilotObserver::Usable& usable, std::vector<PilotWork>& work) {
   using namespace bidir;
   const BidirOptions& options = setup.options;
   PathStorage& store = threadPathStorage();
@@ -194,7 +193,7 @@ void pilotSample(const Scene& scene, const PilotSetup& setup, const std::vector<
   for (size_t k = 0; k < caches.size(); ++k) {
     if (!caches[k].importanceCache.usable()) continue;
     mark = raysNow();
-    observer.setCacheRatio(ratios[k]);
+    observer.setCacheKind(k);
     caches[k].connect(scene, paths, raster, sampler, mis, recorder, &work[k]);
     work[k].cacheRays.fetch_add(raysNow() - mark, std::memory_order_relaxed);
   }
@@ -204,15 +203,21 @@ void pilotSample(const Scene& scene, const PilotSetup& setup, const std::vector<
 
 PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotSetup& setup) {
   const std::vector<Candidate>& candidates = setup.candidates;
-  std::vector<double> ratios;
-  for (const Candidate& k : candidates)
-    if (k.cache && std::find(ratios.begin(), ratios.end(), k.cacheRatio) == ratios.end())
-      ratios.push_back(k.cacheRatio);
-  std::vector<cache::ImportanceCache> caches(ratios.size());
+  std::vector<CacheKind> kinds;
+  std::vector<size_t> kindIndex(candidates.size(), 0);
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    if (!candidates[c].cache) continue;
+    const CacheKind kind = kindOf(candidates[c]);
+    const auto at = std::find(kinds.begin(), kinds.end(), kind);
+    kindIndex[c] = size_t(at - kinds.begin());
+    if (at == kinds.end()) kinds.push_back(kind);
+  }
+  std::vector<cache::ImportanceCache> caches(kinds.size());
   std::vector<CacheConnections> connectors;
-  for (const cache::ImportanceCache& c : caches)
-    connectors.push_back(
-        CacheConnections{c, setup.options, setup.connections, setup.settings.emitterPaths, setup.settings.emitterVertices});
+  for (size_t k = 0; k < kinds.size(); ++k)
+    connectors.push_back(CacheConnections{caches[k], setup.options,
+                                          kinds[k].connections > 0 ? kinds[k].connections : setup.connections,
+                                          setup.settings.emitterPaths, kinds[k].emitterVertices});
   const Film& film = scene.sensor().film();
   PilotTally tally(film.cropOffset(), film.cropSize(), setup.step, candidates.size());
   const double pixelScale = tally.pixelsPerPilotPixel();
@@ -225,7 +230,7 @@ PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotS
   double split[9] = {};
   tbb::enumerable_thread_specific<std::unique_ptr<Sampler>> samplers([&] { return prototype.clone(); });
   tbb::enumerable_thread_specific<PilotObserver> observers(
-      [&] { return PilotObserver(tally, candidates, setup.options, splatScale); });
+      [&] { return PilotObserver(tally, candidates, kindIndex, setup.options, splatScale); });
   // Each candidate's variance of one pass over the squared mean of all (one normaliser: every
   // candidate estimates the same image), and its cost of one pass, after `passes` passes.
   auto efficiencies = [&](int passes, std::vector<double>& v, std::vector<double>& perPass) {
@@ -250,12 +255,14 @@ PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotS
     PilotObserver::Usable usable;
     for (size_t k = 0; k < caches.size(); ++k) {
       cache::CacheSettings settings = setup.settings;
-      settings.cacheRatio = ratios[k];
+      settings.cacheRatio = kinds[k].ratio;
+      settings.emitterVertices = kinds[k].emitterVertices;
+      settings.innerVertices = kinds[k].innerVertices;
       const Counters before = totalCounters();
       caches[k].build(scene, prototype, pass, settings);
       const Counters after = totalCounters();
       const cache::CacheStats& st = caches[k].stats();
-      usable.push_back({ratios[k], caches[k].usable()});
+      usable.push_back(caches[k].usable());
       buildRays[k] = double(after.rays - before.rays + after.shadowRays - before.shadowRays);
       entries[k] = double(st.records) * double(st.poolVertices);
       builds[k] = m.buildRay * buildRays[k] + m.rowEntry * entries[k];
@@ -267,7 +274,7 @@ PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotS
       PilotObserver& observer = observers.local();
       for (size_t i = r.begin(); i != r.end(); ++i) {
         sampler.startStream(PilotStream, (uint64_t(p) << 32) | uint64_t(i));
-        pilotSample(scene, setup, connectors, ratios, i, tally.pixel(i), sampler, observer, usable, work);
+        pilotSample(scene, setup, connectors, i, tally.pixel(i), sampler, observer, usable, work);
       }
     });
     tally.endPass();
@@ -284,12 +291,13 @@ PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotS
     }
     for (size_t c = 0; c < candidates.size(); ++c) {
       const Candidate& cand = candidates[c];
-      const size_t k = cand.cache ? size_t(std::find(ratios.begin(), ratios.end(), cand.cacheRatio) - ratios.begin()) : 0;
-      // A pass whose cache cannot connect renders with bdpt's strategies, after building it.
+      const size_t k = kindIndex[c];
+      // A pass whose cache cannot connect renders with bdpt's strategies, after building it; a
+      // cache of emitter points only leaves the inner paths to bdpt's connections.
       const bool cached = cand.cache && caches[k].usable();
-      cost[c] += cached ? boundary + m.connectionRay * count(work[k].cacheRays) + m.draw * count(work[k].cacheDraws) +
-                              builds[k]
-                        : boundary + bdptInner + (cand.cache ? builds[k] : 0.0);
+      cost[c] += boundary + (cached && cand.cacheInner ? 0.0 : bdptInner) +
+                 (cached ? m.connectionRay * count(work[k].cacheRays) + m.draw * count(work[k].cacheDraws) : 0.0) +
+                 (cand.cache ? builds[k] : 0.0);
     }
     done = p + 1;
     // A clear winner after two passes (more than twice as efficient as every other candidate)
@@ -315,7 +323,7 @@ PilotOutcome runPilot(const Scene& scene, const Sampler& prototype, const PilotS
   out.candidates = report.str();
   for (double& x : split) x /= double(std::max(1, done));
   std::ostringstream w;
-  w << "with cacheRatio " << (ratios.empty() ? 0.0 : ratios[0]) << ": boundary rays " << split[0] << ", bdpt inner rays " << split[1] << ", bdpt inner connections " << split[2]
+  w << "with cacheRatio " << (kinds.empty() ? 0.0 : kinds[0].ratio) << ": boundary rays " << split[0] << ", bdpt inner rays " << split[1] << ", bdpt inner connections " << split[2]
     << ", cache connection rays " << split[3] << ", draws " << split[4] << ", cache connections " << split[5]
     << ", cache build rays " << split[6] << ", row entries " << split[7] << ", records " << split[8];
   out.work = w.str();

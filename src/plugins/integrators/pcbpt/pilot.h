@@ -33,10 +33,28 @@ struct Candidate {
   double innerCount = 1.0; // with the cache: c of the strategies s >= 2, t >= 2
   double cacheRatio = 0.04;  // with the cache: its sensor paths per pass over the rendered pixels
   double cachedDirect = 0.0; // with the cache: the count of its technique of s = 1 (cacheDirect; 0: none)
+  bool cacheInner = true;    // the cache makes s >= 2, t >= 2 (false: only s = 1, the inner paths are bdpt's)
+  bool plainDirect = true;   // next-event estimation also to the emitters the cache joins
+  int connections = 0;       // K of this candidate (0: the integrator's)
   std::string label() const;
   // The counts this candidate renders with.
   bidir::StrategyCounts counts(bool lightImage) const;
 };
+
+// What a candidate's cache holds: one cache is built per distinct kind and pilot pass.
+// (K is part of it: the pilot's connections are made per kind.)
+struct CacheKind {
+  double ratio = 0.04;
+  bool emitterVertices = false, innerVertices = true;
+  int connections = 0;
+  bool operator==(const CacheKind& o) const {
+    return ratio == o.ratio && emitterVertices == o.emitterVertices && innerVertices == o.innerVertices &&
+           connections == o.connections;
+  }
+};
+inline CacheKind kindOf(const Candidate& c) {
+  return CacheKind{c.cacheRatio, c.cachedDirect > 0.0, c.cacheInner, c.connections};
+}
 
 // What one pilot pass traced and computed, per phase (ray counts from the thread counters).
 struct PilotWork {
@@ -105,13 +123,15 @@ class PilotTally {
 class PilotObserver final : public bidir::StrategyObserver {
  public:
   enum class Phase { Boundary, BdptInner, Cache };
-  // The cache phase of the cache built with this ratio (the candidates of the others skip it).
-  void setCacheRatio(double ratio) { cacheRatio_ = ratio; }
-  PilotObserver(PilotTally& tally, const std::vector<Candidate>& candidates, const bidir::BidirOptions& options,
-                float splatScale);
-  // `usable`: per cache ratio of the pass, whether its cache can make connections (a pass
-  // whose cache cannot renders with bdpt's strategies).
-  using Usable = std::vector<std::pair<double, bool>>;
+  // The cache phase of the cache of this kind (an index into the pilot's kinds; the candidates
+  // of the others skip it).
+  void setCacheKind(size_t kind) { kind_ = kind; }
+  // `kinds`: per candidate, the index of its cache's kind (unused for bdpt's).
+  PilotObserver(PilotTally& tally, const std::vector<Candidate>& candidates, const std::vector<size_t>& kinds,
+                const bidir::BidirOptions& options, float splatScale);
+  // `usable`: per cache kind of the pass, whether its cache can make connections (a pass whose
+  // cache cannot renders with bdpt's strategies).
+  using Usable = std::vector<bool>;
   void begin(size_t pixel, Phase phase, const Usable* usable) {
     pixel_ = pixel;
     phase_ = phase;
@@ -124,18 +144,19 @@ class PilotObserver final : public bidir::StrategyObserver {
  private:
   PilotTally& tally_;
   const std::vector<Candidate>& candidates_;
+  const std::vector<size_t>& kinds_;
   const bidir::BidirOptions& options_;
   float splatScale_;
   size_t pixel_ = 0;
   Phase phase_ = Phase::Boundary;
   const Usable* usable_ = nullptr;
-  double cacheRatio_ = 0.0;
-  bool usable(double ratio) const;
+  size_t kind_ = 0;
+  bool usable(size_t kind) const { return usable_ && kind < usable_->size() && (*usable_)[kind]; }
   std::vector<double> counts_;
 };
 
-// What the pilot needs of the integrator: the cache's settings but for its ratio, which each
-// candidate gives (one cache is built per distinct ratio and pilot pass).
+// What the pilot needs of the integrator: the cache's settings but for its ratio and what its
+// pool holds, which each candidate gives (one cache is built per distinct kind and pilot pass).
 struct PilotSetup {
   const bidir::BidirOptions& options;
   const cache::CacheSettings& settings;
