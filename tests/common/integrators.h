@@ -30,7 +30,7 @@ inline const std::vector<IntegratorUnderTest>& integratorsUnderTest() {
       {"path", true},
       {"bdpt", false},
       {"pcbpt", false},  // its defaults: autoSelect
-      // The thesis's pcbpt (counts one, cacheRatio 0.04) on every scene, and the MIS count and
+      // The thesis's pcbpt (counts one, cacheRatio 0.04, the kd-tree's own nearest records) on every scene, and the MIS count and
       // cache ratio that autoSelect chooses on veach-ajar's bench file, there (autoSelect itself
       // renders exactly what it chooses: tests/regression/pcbpt). On the scenes where the cache
       // samples badly the count 64 makes the fireflies autoSelect avoids: at CI's spp its two
@@ -39,7 +39,7 @@ inline const std::vector<IntegratorUnderTest>& integratorsUnderTest() {
       // reference (0.993-0.995, then 1.005-1.006 on the Cornell box): heavy tails that 8 renders
       // of 4 spp cannot estimate, not an offset; on the area-light dining room they passed but
       // could not see 2%. Its furnace cases run everywhere (docs/pcbpt.md, "Automatic selection").
-      {"pcbpt", false, true, "pcbpt_thesis", {{"autoSelect", "false"}}},
+      {"pcbpt", false, true, "pcbpt_thesis", {{"autoSelect", "false"}, {"recordLookup", "kdtree"}}},
       {"pcbpt", false, true, "pcbpt_count64", {{"autoSelect", "false"}, {"misCounts", "64"}, {"cacheRatio", "0.01"}},
        {"veach-ajar"}},
       // Cache-guided next-event estimation (cacheDirect): the cache's own technique of s = 1,

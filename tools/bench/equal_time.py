@@ -70,7 +70,7 @@ SWEEP = [("pcbpt-M30", ["emitterPaths=30"]), ("pcbpt-M300", ["emitterPaths=300"]
          ("pcbpt-normal", ["interpolation=normal"]),
          ("pcbpt-c4", ["misCounts=4"]), ("pcbpt-c16", ["misCounts=16"]), ("pcbpt-c64", ["misCounts=64"]),
          ("pcbpt-uncorrelated", ["misCounts=uncorrelated"]), ("pcbpt-auto", ["autoSelect=true"]),
-         ("pcbpt-thesis", ["autoSelect=false"]),
+         ("pcbpt-thesis", ["recordLookup=kdtree", "autoSelect=false"]),
          ("pcbpt-c64-K3", ["misCounts=64", "connections=3"]), ("pcbpt-c64-K5", ["misCounts=64", "connections=5"]),
          ("pcbpt-c64-M30", ["misCounts=64", "emitterPaths=30"]),
          ("pcbpt-c64-M50-K5", ["misCounts=64", "emitterPaths=50", "connections=5"]),
@@ -82,29 +82,30 @@ SWEEP = [("pcbpt-M30", ["emitterPaths=30"]), ("pcbpt-M300", ["emitterPaths=300"]
          ("pcbpt-c64-C0.0025", ["misCounts=64", "cacheRatio=0.0025"]),
          ("pcbpt-c64-C0.01-knn3", ["misCounts=64", "cacheRatio=0.01", "knn=3"]),
          ("pcbpt-c64-C0.01-M200", ["misCounts=64", "cacheRatio=0.01", "emitterPaths=200"]),
-         # cache-guided next-event estimation (cacheDirect), alone and with count 64 at ratio 0.01
-         ("pcbpt-direct", ["autoSelect=false", "cacheDirect=true"]),
-         ("pcbpt-direct-d16", ["autoSelect=false", "cacheDirect=true", "directCount=16"]),
-         ("pcbpt-c64-C0.01-fixed", ["autoSelect=false", "misCounts=64", "cacheRatio=0.01"]),
-         ("pcbpt-c64-C0.01-direct", ["autoSelect=false", "misCounts=64", "cacheRatio=0.01", "cacheDirect=true"]),
+         # cache-guided next-event estimation (cacheDirect), alone and with count 64 at ratio 0.01; these
+         # and the thesis's setting with the kd-tree queries they were measured with (docs/pcbpt.md)
+         ("pcbpt-direct", ["recordLookup=kdtree", "autoSelect=false", "cacheDirect=true"]),
+         ("pcbpt-direct-d16", ["recordLookup=kdtree", "autoSelect=false", "cacheDirect=true", "directCount=16"]),
+         ("pcbpt-c64-C0.01-fixed", ["recordLookup=kdtree", "autoSelect=false", "misCounts=64", "cacheRatio=0.01"]),
+         ("pcbpt-c64-C0.01-direct", ["recordLookup=kdtree", "autoSelect=false", "misCounts=64", "cacheRatio=0.01", "cacheDirect=true"]),
          ("pcbpt-c64-C0.01-direct-d16",
-          ["autoSelect=false", "misCounts=64", "cacheRatio=0.01", "cacheDirect=true", "directCount=16"]),
-         ("pcbpt-auto-direct", ["autoSelect=true", "cacheDirect=true"]),
+          ["recordLookup=kdtree", "autoSelect=false", "misCounts=64", "cacheRatio=0.01", "cacheDirect=true", "directCount=16"]),
+         ("pcbpt-auto-direct", ["recordLookup=kdtree", "autoSelect=true", "cacheDirect=true"]),
          # the cache for next-event estimation only (cacheInner=false: the inner paths are bdpt's)
-         ("pcbpt-nee-K1", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false", "connections=1"]),
-         ("pcbpt-nee-K2", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false", "connections=2"]),
-         ("pcbpt-nee-K1-beside", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "directCount=16",
+         ("pcbpt-nee-K1", ["recordLookup=kdtree", "autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false", "connections=1"]),
+         ("pcbpt-nee-K2", ["recordLookup=kdtree", "autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false", "connections=2"]),
+         ("pcbpt-nee-K1-beside", ["recordLookup=kdtree", "autoSelect=false", "cacheDirect=true", "cacheInner=false", "directCount=16",
                                   "connections=1"]),
-         ("pcbpt-nee-K1-C0.01", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false",
+         ("pcbpt-nee-K1-C0.01", ["recordLookup=kdtree", "autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false",
                                  "connections=1", "cacheRatio=0.01"]),
-         ("pcbpt-nee-K1-C0.0025", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false",
+         ("pcbpt-nee-K1-C0.0025", ["recordLookup=kdtree", "autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false",
                                    "connections=1", "cacheRatio=0.0025"]),
          # the lookup grid for the records (recordLookup=grid)
          ("pcbpt-nee-K1-C0.0025-grid", ["autoSelect=false", "cacheDirect=true", "cacheInner=false",
                                         "plainDirect=false", "connections=1", "cacheRatio=0.0025", "recordLookup=grid"]),
          ("pcbpt-c64-C0.01-grid", ["autoSelect=false", "misCounts=64", "cacheRatio=0.01", "recordLookup=grid"]),
          ("pcbpt-grid", ["recordLookup=grid"]),
-         ("pcbpt-nee-K1-M300", ["autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false",
+         ("pcbpt-nee-K1-M300", ["recordLookup=kdtree", "autoSelect=false", "cacheDirect=true", "cacheInner=false", "plainDirect=false",
                                 "connections=1", "emitterPaths=300"])]
 SWEEP_SCENES = ["veach-ajar", "living-room-2-slit", "dining-room"]
 # label -> (integrator, its -P parameters)
@@ -489,8 +490,8 @@ def write_table(out, scenes, table, checks, budget, checkpoints, args, measured,
              "- settings: the bench files' (resolution, maxDepth), as each integrator's EXR header says (table below); "
              "pcbpt at its defaults: the thesis's cache (M = 100, K = 10, C = 0.04 W H, 6 neighbours) plus the "
              "uniform share 0.25 that an unbiased result needs (the thesis had none), and autoSelect, which chooses "
-             "per scene the MIS count, the cache ratio or no cache (below; docs/pcbpt.md); `-P autoSelect=false` "
-             "is the thesis's pcbpt",
+             "per scene the MIS count, the cache ratio or no cache (below; docs/pcbpt.md), and the records' "
+             "lookup grid; `-P autoSelect=false -P recordLookup=kdtree` is the thesis's pcbpt",
              "- error: nRMSE against the reference less its own noise where one exists (all paths), else from the two "
              "renders (inner paths; the White Room slit); docs/benchmark.md. Scaled to exactly the budget "
              "(x sqrt(seconds / budget)), since whole passes overrun it by different amounts", "",

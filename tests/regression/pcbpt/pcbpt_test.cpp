@@ -165,6 +165,17 @@ TEST(PcbptIntegrator, FurnaceGivesItsExactValueWithExtremeSettings) {
       R"(<string name="interpolation" value="distance"/>)",
       R"(<string name="interpolation" value="normal"/>)",
       R"(<boolean name="lightImage" value="false"/><boolean name="sampleDirect" value="false"/>)",
+      // cache-guided next-event estimation: beside and instead of next-event estimation, with
+      // and without the inner cache, under the power heuristic, without sampleDirect, and the
+      // thesis's kd-tree queries
+      R"(<boolean name="cacheDirect" value="true"/><float name="directCount" value="16"/>)",
+      R"(<boolean name="cacheDirect" value="true"/><boolean name="plainDirect" value="false"/>)",
+      R"(<boolean name="cacheDirect" value="true"/><boolean name="cacheInner" value="false"/>)"
+      R"(<boolean name="plainDirect" value="false"/><integer name="connections" value="1"/>)",
+      R"(<boolean name="cacheDirect" value="true"/><string name="misHeuristic" value="power"/>)",
+      R"(<boolean name="cacheDirect" value="true"/><boolean name="sampleDirect" value="false"/>)",
+      R"(<string name="recordLookup" value="kdtree"/>)",
+      R"(<boolean name="autoSelect" value="true"/><boolean name="autoDirect" value="true"/>)",
   };
   for (const std::string& params : variants) {
     // Every variant but the default (autoSelect) and its own with the settings it names.
@@ -276,6 +287,10 @@ TEST(PcbptIntegrator, BadParametersAreErrorsAtTheirLine) {
       {R"(<string name="interpolation" value="nearest"/>)", "interpolation"},
       {R"(<boolean name="cacheDirect" value="true"/><string name="directCount" value="0"/>)", "directCount"},
       {R"(<string name="directCount" value="many"/>)", "directCount"},
+      {R"(<boolean name="plainDirect" value="false"/>)", "plainDirect"},
+      {R"(<boolean name="cacheInner" value="false"/>)", "cacheInner"},
+      {R"(<string name="recordLookup" value="octree"/>)", "recordLookup"},
+      {R"(<float name="directCacheRatio" value="0"/>)", "directCacheRatio"},
       {R"(<float name="directCount" value="20000"/>)", "directCount"},
   };
   for (const auto& [params, name] : bad) {
