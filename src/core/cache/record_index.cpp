@@ -49,6 +49,7 @@ void RecordIndex::buildGrid(int k, double cellsPerRecord) {
     hi = glm::max(hi, r.p);
   }
   const Vec3 extent = hi - lo;
+  if (!(std::isfinite(extent.x) && std::isfinite(extent.y) && std::isfinite(extent.z))) return;  // the tree serves
   const double longest = std::max(1e-6, double(std::max(extent.x, std::max(extent.y, extent.z))));
   // Cubic cells, as many as asked for over the box (each side padded by a thousandth of the
   // longest so that flat record sets still get a volume), never more than MaxGridCells.

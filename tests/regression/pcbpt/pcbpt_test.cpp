@@ -176,6 +176,8 @@ TEST(PcbptIntegrator, FurnaceGivesItsExactValueWithExtremeSettings) {
       R"(<boolean name="cacheDirect" value="true"/><boolean name="sampleDirect" value="false"/>)",
       R"(<string name="recordLookup" value="kdtree"/>)",
       R"(<boolean name="autoSelect" value="true"/><boolean name="autoDirect" value="true"/>)",
+      R"(<boolean name="autoSelect" value="true"/><boolean name="cacheDirect" value="true"/>)"
+      R"(<boolean name="cacheInner" value="false"/>)",
   };
   for (const std::string& params : variants) {
     // Every variant but the default (autoSelect) and its own with the settings it names.

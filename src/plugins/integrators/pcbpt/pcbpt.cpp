@@ -108,13 +108,18 @@ class ProbabilisticConnections final : public Integrator {
         counts = {1.0};
         autoCounts_ = "1";
       }
-      // With cacheDirect, each such cache also makes its technique of s = 1, and a cache of
-      // emitter points alone (the inner paths bdpt's) is a candidate at each ratio too.
+      // With cacheDirect, each such cache also makes its technique of s = 1; with cacheInner
+      // false the candidates are the cache of emitter points alone (the inner paths bdpt's) at
+      // each ratio; autoDirect adds that cache at directCacheRatio with K = 1 instead of NEE.
       candidates_.push_back(pcbpt::Candidate{false, 1.0, c.cacheRatio});
-      if (c.innerVertices)
-        for (double r : ratios)
-          for (double count : counts)
-            candidates_.push_back(pcbpt::Candidate{true, count, r, counts_.cachedDirect, true, plainDirect_});
+      for (double r : ratios) {
+        if (!c.innerVertices) {
+          candidates_.push_back(pcbpt::Candidate{true, 1.0, r, counts_.cachedDirect, false, plainDirect_});
+          continue;
+        }
+        for (double count : counts)
+          candidates_.push_back(pcbpt::Candidate{true, count, r, counts_.cachedDirect, true, plainDirect_});
+      }
       if (autoDirect_)
         candidates_.push_back(pcbpt::Candidate{true, 1.0, directRatio_, 1.0, false, false, 1});
     }
@@ -241,7 +246,7 @@ class ProbabilisticConnections final : public Integrator {
                        {"directCount", directCountText_},
                        {"plainDirect", plainDirect_ ? "true" : "false"},
                        {"recordLookup", recordLookup_},
-                       {"cacheInner", settings_.innerVertices ? "true" : "false"},
+                       {"cacheInner", configuredSettings_.innerVertices ? "true" : "false"},
                        {"autoSelect", autoSelect_ ? "true" : "false"}});
     if (autoSelect_)
       p.insert(p.end(), {{"autoCounts", autoCounts_},
