@@ -90,21 +90,33 @@ std::string cornell() { return lptest::sourceDir() + "/scenes/cornell-box/scene.
 // scenes/occluded-strip: with about one cache path per pass, the corridor's query points mix
 // records that never saw the corridor's emitter vertices. Inner paths only (s >= 2, t >= 2, the
 // strategies pcbpt makes through the cache), against bdpt's inner paths.
-TEST(PcbptIntegrator, TheUniformShareKeepsACacheThatMissesARegionUnbiased) {
-  const Defines d{{"width", "48"}, {"height", "48"}};
-  const std::string inner = R"(<boolean name="inner" value="true"/>)";
-  const std::string sparse = inner + R"(<float name="cacheRatio" value="0.0005"/><boolean name="autoSelect" value="false"/>)";
-  const Image b1 = renderFile("bdpt", strip(), d, inner, 128, 11).image;
-  const Image b2 = renderFile("bdpt", strip(), d, inner, 128, 12).image;
+namespace {
+// On scenes/occluded-strip with `defines`: two bdpt renders (128 spp, seeds bdptSeed and +1,
+// `bdptParams`) against two pcbpt renders (64 spp, seeds 1 and 2, `pcbptParams` with a sparse
+// cache): with the uniform share 0.25 they agree; with none they do not, the pcbpt image's mean
+// below `lostBelow` of bdpt's.
+void expectOnlyTheUniformShareKeepsTheStripUnbiased(const Defines& d, const std::string& bdptParams,
+                                                    const std::string& pcbptParams, uint64_t bdptSeed,
+                                                    double lostBelow) {
+  const std::string sparse = pcbptParams + R"(<float name="cacheRatio" value="0.0005"/><boolean name="autoSelect" value="false"/>)";
+  const Image b1 = renderFile("bdpt", strip(), d, bdptParams, 128, bdptSeed).image;
+  const Image b2 = renderFile("bdpt", strip(), d, bdptParams, 128, bdptSeed + 1).image;
   auto pcbpt = [&](const std::string& u, uint64_t seed) {
     return renderFile("pcbpt", strip(), d, sparse + "<float name=\"uniformShare\" value=\"" + u + "\"/>", 64, seed).image;
   };
   const Agreement withShare = compare(pcbpt("0.25", 1), pcbpt("0.25", 2), b1, b2);
   EXPECT_TRUE(withShare.pass) << withShare.report;
-  // Broken variant: no uniform share. The corridor loses most of its inner-path light.
+  // Broken variant: no uniform share.
   const Agreement without = compare(pcbpt("0", 1), pcbpt("0", 2), b1, b2);
   EXPECT_FALSE(without.pass) << without.report;
-  EXPECT_LT(without.meanRatio, 0.9) << without.report;
+  EXPECT_LT(without.meanRatio, lostBelow) << without.report;
+}
+}  // namespace
+
+// Without the share the corridor loses most of its inner-path light.
+TEST(PcbptIntegrator, TheUniformShareKeepsACacheThatMissesARegionUnbiased) {
+  const std::string inner = R"(<boolean name="inner" value="true"/>)";
+  expectOnlyTheUniformShareKeepsTheStripUnbiased({{"width", "48"}, {"height", "48"}}, inner, inner, 11, 0.9);
 }
 
 // Cache-guided next-event estimation (cacheDirect) on the same scene, direct light only
@@ -114,19 +126,9 @@ TEST(PcbptIntegrator, TheUniformShareKeepsACacheThatMissesARegionUnbiased) {
 // density of the cached emitter points (their beta, the K M q normalisation) or a count that
 // weighed the technique where it cannot sample fails the first comparison.
 TEST(PcbptIntegrator, CacheGuidedNextEventEstimationStaysUnbiasedWhereTheCacheMissesALamp) {
-  const Defines d{{"width", "48"}, {"height", "48"}, {"maxDepth", "2"}};
-  const std::string sparse = R"(<float name="cacheRatio" value="0.0005"/><boolean name="autoSelect" value="false"/>)"
-                             R"(<boolean name="cacheDirect" value="true"/><float name="directCount" value="1000"/>)";
-  const Image b1 = renderFile("bdpt", strip(), d, "", 128, 31).image;
-  const Image b2 = renderFile("bdpt", strip(), d, "", 128, 32).image;
-  auto pcbpt = [&](const std::string& u, uint64_t seed) {
-    return renderFile("pcbpt", strip(), d, sparse + "<float name=\"uniformShare\" value=\"" + u + "\"/>", 64, seed).image;
-  };
-  const Agreement withShare = compare(pcbpt("0.25", 1), pcbpt("0.25", 2), b1, b2);
-  EXPECT_TRUE(withShare.pass) << withShare.report;
-  const Agreement without = compare(pcbpt("0", 1), pcbpt("0", 2), b1, b2);
-  EXPECT_FALSE(without.pass) << without.report;
-  EXPECT_LT(without.meanRatio, 0.97) << without.report;
+  expectOnlyTheUniformShareKeepsTheStripUnbiased(
+      {{"width", "48"}, {"height", "48"}, {"maxDepth", "2"}}, "",
+      R"(<boolean name="cacheDirect" value="true"/><float name="directCount" value="1000"/>)", 31, 0.97);
 }
 
 // Inner paths are made by the cache in pcbpt and by the pixel's own emitter subpath in bdpt;
